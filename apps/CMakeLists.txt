@@ -1,0 +1,3 @@
+if(COPVK_WITH_IO)
+  add_subdirectory(io)
+endif()

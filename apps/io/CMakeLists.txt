@@ -1,0 +1,20 @@
+# copvk_io: mesh (OBJ, glTF) and image readers/writers for the command-line tools and tests.
+find_package(OpenImageIO CONFIG REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)  # tiny_gltf.h includes <nlohmann/json.hpp>
+
+add_library(copvk_io STATIC
+  atomic_file.cpp
+  image_io.cpp
+  load_mesh.cpp
+  mesh_gltf.cpp
+  mesh_obj.cpp)
+add_library(copvk::io ALIAS copvk_io)
+target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# tinygltf is compiled from its header in mesh_gltf.cpp (TINYGLTF_IMPLEMENTATION), without
+# stb_image, so the prebuilt libtinygltf is not linked.
+target_include_directories(copvk_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_link_libraries(copvk_io
+  PUBLIC copvk::engine
+  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+target_compile_options(copvk_io PRIVATE -Wall -Wextra)

@@ -1,0 +1,54 @@
+#include "io/atomic_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include "io/errors.h"
+
+namespace copvk::io {
+
+namespace fs = std::filesystem;
+
+TemporaryFile::TemporaryFile(fs::path target) : target_(std::move(target)) {
+  // The counter keeps names distinct when several threads of one process write the same target.
+  static std::atomic<unsigned> counter{0};
+  const std::string name = "." + target_.stem().string() + ".tmp" + std::to_string(::getpid()) +
+                           "-" + std::to_string(counter++) + target_.extension().string();
+  temporary_ = target_.parent_path() / name;
+}
+
+TemporaryFile::~TemporaryFile() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove(temporary_, ec);
+  }
+}
+
+void TemporaryFile::commit() {
+  std::error_code ec;
+  fs::rename(temporary_, target_, ec);
+  if (ec) fail_file(target_, "cannot move the finished temporary file into place: " + ec.message());
+  committed_ = true;
+}
+
+void write_text_file_atomic(const fs::path& path, const std::string& content) {
+  TemporaryFile temporary(path);
+  {
+    std::ofstream out(temporary.path(), std::ios::binary | std::ios::trunc);
+    if (!out) {
+      fail_file(path, "cannot create temporary file " + temporary.path().string() + ": " +
+                          std::strerror(errno));
+    }
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();
+    if (!out) fail_file(path, "write failed (disk full?)");
+  }
+  temporary.commit();
+}
+
+}  // namespace copvk::io

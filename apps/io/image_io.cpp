@@ -1,0 +1,129 @@
+#include "io/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <system_error>
+
+#include "io/atomic_file.h"
+#include "io/errors.h"
+
+namespace copvk::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+bool is_readable_format(OIIO::TypeDesc type) {
+  switch (type.basetype) {
+    case OIIO::TypeDesc::UINT8:
+    case OIIO::TypeDesc::UINT16:
+    case OIIO::TypeDesc::HALF:
+    case OIIO::TypeDesc::FLOAT:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::vector<std::uint8_t> to_8bit(const std::vector<float>& values) {
+  std::vector<std::uint8_t> bytes(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const float v = std::isnan(values[i]) ? 0.0f : std::clamp(values[i], 0.0f, 1.0f);
+    bytes[i] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
+  }
+  return bytes;
+}
+
+}  // namespace
+
+Image read_image(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail_file(path, "image file not found");
+  auto input = OIIO::ImageInput::open(path.string());
+  if (!input) fail_file(path, "cannot read image: " + OIIO::geterror());
+
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.deep || spec.depth > 1)
+    fail_file(path, "is a deep or volume image (expected a flat 2D image)");
+  if (spec.nchannels < 1 || spec.nchannels > 4) {
+    fail_file(path, "image has " + std::to_string(spec.nchannels) + " channels (expected 1 to 4)");
+  }
+  std::vector<OIIO::TypeDesc> formats = spec.channelformats;
+  if (formats.empty()) formats.push_back(spec.format);
+  for (const OIIO::TypeDesc& format : formats) {
+    if (!is_readable_format(format)) {
+      fail_file(path, std::string("image pixel format is ") + format.c_str() +
+                          " (expected 8- or 16-bit unsigned integers, half or float)");
+    }
+  }
+  if (spec.width <= 0 || spec.height <= 0) {
+    fail_file(path, "image size is " + std::to_string(spec.width) + "x" +
+                        std::to_string(spec.height) + " (expected a positive width and height)");
+  }
+
+  Image image;
+  image.width = spec.width;
+  image.height = spec.height;
+  image.channels = spec.nchannels;
+  image.pixels.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
+    fail_file(path, "cannot read image pixels: " + input->geterror());
+  }
+  input->close();
+  return image;
+}
+
+void write_gray_image(const fs::path& path, int width, int height,
+                      const std::vector<float>& values) {
+  const std::string ext = lower_extension(path);
+  const bool png = ext == ".png";
+  if (!png && ext != ".exr" && ext != ".tif" && ext != ".tiff") {
+    fail_file(path, "unsupported image format '" + ext +
+                        "' for writing (expected .png, .exr, .tif or .tiff)");
+  }
+  if (width <= 0 || height <= 0) {
+    fail_file(path, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                        " is invalid (expected a positive width and height)");
+  }
+  const std::size_t expected = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (values.size() != expected) {
+    fail_file(path, "got " + std::to_string(values.size()) + " values for a " +
+                        std::to_string(width) + "x" + std::to_string(height) + " image (expected " +
+                        std::to_string(expected) + ")");
+  }
+
+  TemporaryFile temporary(path);
+  auto output = OIIO::ImageOutput::create(temporary.path().string());
+  if (!output) fail_file(path, "cannot create image writer: " + OIIO::geterror());
+  OIIO::ImageSpec spec(width, height, 1, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  // OIIO names a lone channel "A" (alpha) by default; this is a gray image.
+  spec.channelnames = {"Y"};
+  spec.alpha_channel = -1;
+  if (!output->open(temporary.path().string(), spec)) {
+    fail_file(path, "cannot open temporary image " + temporary.path().string() + ": " +
+                        output->geterror());
+  }
+  bool written;
+  if (png) {
+    const std::vector<std::uint8_t> bytes = to_8bit(values);
+    written = output->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  } else {
+    written = output->write_image(OIIO::TypeDesc::FLOAT, values.data());
+  }
+  const bool closed = output->close();
+  if (!written || !closed) fail_file(path, "image write failed: " + output->geterror());
+  output.reset();
+  temporary.commit();
+}
+
+}  // namespace copvk::io

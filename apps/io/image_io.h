@@ -1,0 +1,24 @@
+#pragma once
+#include <filesystem>
+#include <vector>
+
+namespace copvk::io {
+
+struct Image {
+  int width = 0, height = 0, channels = 0;
+  // Row-major, channels interleaved, converted to float as OpenImageIO does: unsigned integer
+  // formats map to [0, 1] (8-bit 255 -> 1.0), float formats are kept as they are.
+  std::vector<float> pixels;
+};
+
+// Reads an 8- or 16-bit or floating-point image with 1 to 4 channels.
+// Throws copvk::Error naming the file otherwise.
+Image read_image(const std::filesystem::path& path);
+
+// Writes a one-channel image, format chosen by extension: .png as 8-bit (values clamped to
+// [0, 1] and rounded), .exr, .tif or .tiff as 32-bit float. `values` holds width * height
+// values, row-major. The write is atomic (temporary file + rename).
+void write_gray_image(const std::filesystem::path& path, int width, int height,
+                      const std::vector<float>& values);
+
+}  // namespace copvk::io

@@ -1,0 +1,402 @@
+// glTF 2.0 reader (.gltf with external or embedded buffers, and .glb): the triangle geometry of
+// the default scene, with node transforms applied. Materials, textures and skins are ignored.
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#define TINYGLTF_IMPLEMENTATION
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#define TINYGLTF_NO_EXTERNAL_IMAGE
+#include <tiny_gltf.h>
+
+#include "io/errors.h"
+#include "io/triangle_mesh.h"
+
+namespace copvk::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Column-major 4x4, as glTF stores node matrices.
+using Mat4 = std::array<double, 16>;
+
+constexpr Mat4 kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int col = 0; col < 4; ++col) {
+    for (int row = 0; row < 4; ++row) {
+      double sum = 0.0;
+      for (int k = 0; k < 4; ++k) sum += a[k * 4 + row] * b[col * 4 + k];
+      r[col * 4 + row] = sum;
+    }
+  }
+  return r;
+}
+
+// The node's local transform: its matrix, or translation * rotation * scale.
+Mat4 local_transform(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) {
+    Mat4 m;
+    for (int i = 0; i < 16; ++i) m[i] = node.matrix[i];
+    return m;
+  }
+  double t[3] = {0, 0, 0}, s[3] = {1, 1, 1};
+  double x = 0, y = 0, z = 0, w = 1;
+  if (node.translation.size() == 3) {
+    for (int i = 0; i < 3; ++i) t[i] = node.translation[i];
+  }
+  if (node.scale.size() == 3) {
+    for (int i = 0; i < 3; ++i) s[i] = node.scale[i];
+  }
+  if (node.rotation.size() == 4) {
+    x = node.rotation[0], y = node.rotation[1], z = node.rotation[2], w = node.rotation[3];
+  }
+  // Rotation matrix of the unit quaternion (x, y, z, w), columns scaled by s.
+  const double r[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),
+                       2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
+                       2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y)};
+  Mat4 m{};
+  for (int col = 0; col < 3; ++col) {
+    for (int row = 0; row < 3; ++row) m[col * 4 + row] = r[col * 3 + row] * s[col];
+  }
+  m[12] = t[0], m[13] = t[1], m[14] = t[2], m[15] = 1;
+  return m;
+}
+
+// Bounds-checked access to the elements of one accessor.
+class AccessorView {
+ public:
+  AccessorView(const fs::path& path, const tinygltf::Model& model, int accessor_index,
+               const std::string& role)
+      : path_(path), role_(role) {
+    if (accessor_index < 0 || accessor_index >= static_cast<int>(model.accessors.size())) {
+      fail(std::to_string(accessor_index) + " does not exist (the file has " +
+           std::to_string(model.accessors.size()) + " accessors)");
+    }
+    const tinygltf::Accessor& accessor = model.accessors[accessor_index];
+    role_ = role + " accessor " + std::to_string(accessor_index);
+    if (accessor.sparse.isSparse) fail("is sparse (sparse accessors are not supported)");
+    if (accessor.bufferView < 0 ||
+        accessor.bufferView >= static_cast<int>(model.bufferViews.size())) {
+      fail("has no valid bufferView (expected an index below " +
+           std::to_string(model.bufferViews.size()) + ")");
+    }
+    const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
+    if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) {
+      fail("uses bufferView " + std::to_string(accessor.bufferView) +
+           " whose buffer does not exist");
+    }
+    const std::vector<unsigned char>& data = model.buffers[view.buffer].data;
+    count_ = accessor.count;
+    component_type_ = accessor.componentType;
+    type_ = accessor.type;
+    const int element_size = tinygltf::GetComponentSizeInBytes(component_type_) *
+                             tinygltf::GetNumComponentsInType(type_);
+    if (element_size <= 0) fail("has an invalid componentType or type");
+    element_size_ = static_cast<std::size_t>(element_size);
+    const int stride = accessor.ByteStride(view);
+    if (stride <= 0) fail("has an invalid byteStride");
+    stride_ = static_cast<std::size_t>(stride);
+
+    // The last element must end inside both the buffer view and the buffer.
+    const std::size_t view_end = view.byteOffset + view.byteLength;
+    if (view_end > data.size() || view_end < view.byteOffset) {
+      fail("uses bufferView " + std::to_string(accessor.bufferView) + " which ends at byte " +
+           std::to_string(view_end) + " but its buffer has " + std::to_string(data.size()) +
+           " bytes");
+    }
+    if (count_ > 0) {
+      const std::size_t last_end = accessor.byteOffset + (count_ - 1) * stride_ + element_size_;
+      if (last_end > view.byteLength) {
+        fail("needs " + std::to_string(last_end) + " bytes but its bufferView has " +
+             std::to_string(view.byteLength));
+      }
+    }
+    base_ = data.data() + view.byteOffset + accessor.byteOffset;
+  }
+
+  std::size_t count() const { return count_; }
+  int component_type() const { return component_type_; }
+  int type() const { return type_; }
+  const unsigned char* element(std::size_t i) const { return base_ + i * stride_; }
+
+  [[noreturn]] void fail(const std::string& what) const { fail_file(path_, role_ + " " + what); }
+
+ private:
+  const fs::path& path_;
+  std::string role_;
+  const unsigned char* base_ = nullptr;
+  std::size_t count_ = 0, element_size_ = 0, stride_ = 0;
+  int component_type_ = -1, type_ = -1;
+};
+
+std::uint32_t read_index(const AccessorView& indices, std::size_t i) {
+  const unsigned char* p = indices.element(i);
+  switch (indices.component_type()) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    }
+    default: {
+      std::uint32_t v;
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    }
+  }
+}
+
+// The primitive's vertex order: its index accessor, or 0..count-1 when it has none.
+std::vector<std::uint32_t> primitive_indices(const fs::path& path, const tinygltf::Model& model,
+                                             const tinygltf::Primitive& primitive,
+                                             std::size_t vertex_count, const std::string& role) {
+  std::vector<std::uint32_t> order;
+  if (primitive.indices < 0) {
+    order.resize(vertex_count);
+    for (std::size_t i = 0; i < vertex_count; ++i) order[i] = static_cast<std::uint32_t>(i);
+    return order;
+  }
+  AccessorView indices(path, model, primitive.indices, role + " index");
+  const int ct = indices.component_type();
+  if (indices.type() != TINYGLTF_TYPE_SCALAR || (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                                                 ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                                                 ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+    indices.fail("must be SCALAR unsigned byte, short or int (componentType " + std::to_string(ct) +
+                 ")");
+  }
+  order.resize(indices.count());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    order[i] = read_index(indices, i);
+    if (order[i] >= vertex_count) {
+      indices.fail("element " + std::to_string(i) + " is " + std::to_string(order[i]) +
+                   ", out of range (the primitive has " + std::to_string(vertex_count) +
+                   " vertices)");
+    }
+  }
+  return order;
+}
+
+// Converts the vertex order of a triangle list, strip or fan into a triangle list.
+std::vector<std::uint32_t> to_triangle_list(const fs::path& path,
+                                            const std::vector<std::uint32_t>& v, int mode,
+                                            const std::string& role) {
+  std::vector<std::uint32_t> out;
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    if (v.size() % 3 != 0) {
+      fail_file(path, role + " has " + std::to_string(v.size()) +
+                          " vertex indices (expected a multiple of 3 for triangles)");
+    }
+    return v;
+  }
+  if (v.size() < 3) return out;
+  for (std::size_t i = 0; i + 2 < v.size(); ++i) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      // Odd triangles swap their last two vertices to keep a consistent winding.
+      const std::size_t odd = i % 2;
+      out.insert(out.end(), {v[i], v[i + 1 + odd], v[i + 2 - odd]});
+    } else {  // TINYGLTF_MODE_TRIANGLE_FAN
+      out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+    }
+  }
+  return out;
+}
+
+class SceneCollector {
+ public:
+  SceneCollector(const fs::path& path, const tinygltf::Model& model,
+                 std::vector<std::string>* warnings)
+      : path_(path), model_(model), warnings_(warnings) {}
+
+  TriangleMesh collect() {
+    if (model_.scenes.empty()) {
+      for (std::size_t m = 0; m < model_.meshes.size(); ++m)
+        add_mesh(static_cast<int>(m), kIdentity);
+    } else {
+      const int scene_index = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (scene_index >= static_cast<int>(model_.scenes.size())) {
+        fail_file(path_, "default scene " + std::to_string(scene_index) +
+                             " does not exist (the file has " +
+                             std::to_string(model_.scenes.size()) + " scenes)");
+      }
+      for (int node : model_.scenes[scene_index].nodes) add_node(node, kIdentity, 0);
+    }
+    if (mesh_.faces.empty()) {
+      fail_file(path_,
+                "no triangles found (expected a mesh primitive with mode 4, 5 or 6 "
+                "reachable from the scene)");
+    }
+    return std::move(mesh_);
+  }
+
+ private:
+  void add_node(int node_index, const Mat4& parent, std::size_t depth) {
+    if (node_index < 0 || node_index >= static_cast<int>(model_.nodes.size())) {
+      fail_file(path_, "node " + std::to_string(node_index) + " does not exist (the file has " +
+                           std::to_string(model_.nodes.size()) + " nodes)");
+    }
+    // A valid node hierarchy is a forest, so it can be no deeper than the node count.
+    if (depth > model_.nodes.size()) {
+      fail_file(path_, "node " + std::to_string(node_index) +
+                           " is part of a cycle (expected a tree of nodes)");
+    }
+    const tinygltf::Node& node = model_.nodes[node_index];
+    const Mat4 world = multiply(parent, local_transform(node));
+    if (node.mesh >= 0) add_mesh(node.mesh, world);
+    for (int child : node.children) add_node(child, world, depth + 1);
+  }
+
+  void add_mesh(int mesh_index, const Mat4& world) {
+    if (mesh_index >= static_cast<int>(model_.meshes.size())) {
+      fail_file(path_, "mesh " + std::to_string(mesh_index) + " does not exist (the file has " +
+                           std::to_string(model_.meshes.size()) + " meshes)");
+    }
+    const tinygltf::Mesh& mesh = model_.meshes[mesh_index];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      add_primitive(mesh.primitives[p],
+                    "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p),
+                    world);
+    }
+  }
+
+  void add_primitive(const tinygltf::Primitive& primitive, const std::string& role,
+                     const Mat4& world) {
+    const int mode = primitive.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      warn(role + " has mode " + std::to_string(mode) + " (not triangles); skipped");
+      return;
+    }
+    auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end()) {
+      warn(role + " has no POSITION attribute; skipped");
+      return;
+    }
+    AccessorView positions(path_, model_, position->second, role + " POSITION");
+    if (positions.type() != TINYGLTF_TYPE_VEC3 ||
+        positions.component_type() != TINYGLTF_COMPONENT_TYPE_FLOAT) {
+      positions.fail("must be VEC3 of float (quantised positions are not supported)");
+    }
+
+    const std::size_t first = mesh_.vertex_count();
+    if (first + positions.count() > std::numeric_limits<std::uint32_t>::max()) {
+      fail_file(path_, "too many vertices (at most 2^32 - 1 are supported)");
+    }
+    for (std::size_t i = 0; i < positions.count(); ++i) {
+      float p[3];
+      std::memcpy(p, positions.element(i), sizeof p);
+      for (int row = 0; row < 3; ++row) {
+        const double v =
+            world[row] * p[0] + world[4 + row] * p[1] + world[8 + row] * p[2] + world[12 + row];
+        if (!std::isfinite(v)) {
+          positions.fail("element " + std::to_string(i) +
+                         " is not finite after the node transform (expected finite positions)");
+        }
+        mesh_.vertices.push_back(static_cast<float>(v));
+      }
+    }
+
+    const std::vector<std::uint32_t> order =
+        primitive_indices(path_, model_, primitive, positions.count(), role);
+    for (std::uint32_t index : to_triangle_list(path_, order, mode, role)) {
+      mesh_.faces.push_back(static_cast<std::uint32_t>(first) + index);
+    }
+  }
+
+  void warn(const std::string& message) {
+    if (warnings_) warnings_->push_back(path_.string() + ": " + message);
+  }
+
+  const fs::path& path_;
+  const tinygltf::Model& model_;
+  std::vector<std::string>* warnings_;
+  TriangleMesh mesh_;
+};
+
+// Image data is never needed; accepting it unread keeps embedded textures from failing a load.
+bool ignore_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                  const unsigned char*, int, void*) {
+  return true;
+}
+
+// Percent-decodes a URI so that "my%20texture.png" is looked up as "my texture.png".
+std::string decode_uri(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out.push_back(static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16)));
+      i += 2;
+    } else {
+      out.push_back(uri[i]);
+    }
+  }
+  return out;
+}
+
+// tinygltf does not open external images (TINYGLTF_NO_EXTERNAL_IMAGE), so report missing ones.
+void warn_missing_images(const fs::path& path, const tinygltf::Model& model,
+                         std::vector<std::string>* warnings) {
+  if (!warnings) return;
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    const std::string& uri = model.images[i].uri;
+    if (uri.empty() || uri.rfind("data:", 0) == 0) continue;
+    std::error_code ec;
+    if (!fs::exists(path.parent_path() / decode_uri(uri), ec)) {
+      warnings->push_back(path.string() + ": image " + std::to_string(i) + " '" + uri +
+                          "' not found (textures are ignored)");
+    }
+  }
+}
+
+// Appends tinygltf's newline-separated messages as separate warnings.
+void add_loader_warnings(const fs::path& path, const std::string& text,
+                         std::vector<std::string>* warnings) {
+  if (!warnings) return;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    if (end > pos) warnings->push_back(path.string() + ": " + text.substr(pos, end - pos));
+    pos = end + 1;
+  }
+}
+
+std::string trim_trailing_newlines(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+TriangleMesh load_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail_file(path, "file not found");
+  if (fs::is_directory(path, ec)) fail_file(path, "is a directory (expected a glTF file)");
+
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&ignore_image, nullptr);
+  tinygltf::Model model;
+  std::string error, warning;
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &error, &warning, path.string())
+                                : loader.LoadASCIIFromFile(&model, &error, &warning, path.string());
+  if (!ok) {
+    fail_file(path, "glTF load failed: " + trim_trailing_newlines(error.empty() ? warning : error));
+  }
+  add_loader_warnings(path, warning, warnings);
+  warn_missing_images(path, model, warnings);
+  return SceneCollector(path, model, warnings).collect();
+}
+
+}  // namespace copvk::io

@@ -1,0 +1,92 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "copvk/engine/context.h"
+
+namespace copvk {
+
+struct Intrinsics {
+  float fx = 0, fy = 0, cx = 0, cy = 0;  // pixels, OpenCV convention
+};
+
+// One image of a batch: where the object is and how the camera sees it.
+// V_camera = T_camera_from_object * (scale * V_object).
+struct View {
+  std::array<float, 16> T_camera_from_object{};  // row-major
+  float scale = 1.0f;
+  Intrinsics K;
+};
+
+// Target label per pixel of the mask loss.
+enum class Label : std::uint8_t { Background = 0, Object = 1, Ignored = 2 };
+
+enum class MaskLossKind {
+  Normalized,    // SPEC.md E_mask = min(100, sum (keep*S - ref)^2 / (sum ref + 1e-7))
+  SumOfSquares,  // sum (keep*S - ref)^2
+};
+
+struct RenderSettings {
+  std::uint32_t width = 256;
+  std::uint32_t height = 256;
+  float sigma_px = 1.64f;  // px^2, SoftRas/PyTorch3D blur
+  float near_z = 0.01f;    // metres
+  // Tile-list entries one raster pass walks; keeps every shader loop far below lavapipe's
+  // 65,535-iteration cap.
+  std::uint32_t max_list_pass = 16384;
+  std::uint32_t max_chunk_images = 64;  // images per GPU submission (fewer when memory says so)
+  bool timestamps = false;              // per-pass GPU times in stats()
+};
+
+struct RenderStats {
+  std::size_t images = 0;
+  std::size_t chunks = 0;
+  std::size_t list_entries = 0;  // (face, tile) pairs binned, all images
+  std::size_t max_tile_list = 0;
+  std::vector<std::pair<std::string, double>> gpu_ms;  // per shader, summed over chunks
+};
+
+// Batched soft-silhouette renderer of one triangle mesh (SPEC.md "Soft silhouette"):
+// S(p) = 1 - prod_f (1 - sigmoid(-d_f(p) / sigma)), with its exact gradient, on the GPU.
+class SilhouetteRenderer {
+ public:
+  // `vertices`: xyz per vertex in the object frame; `faces`: 3 indices per triangle.
+  SilhouetteRenderer(const Context& context, std::span<const float> vertices,
+                     std::span<const std::uint32_t> faces, const RenderSettings& settings = {});
+  ~SilhouetteRenderer();
+  SilhouetteRenderer(const SilhouetteRenderer&) = delete;
+  SilhouetteRenderer& operator=(const SilhouetteRenderer&) = delete;
+
+  std::uint32_t vertex_count() const;
+  std::uint32_t face_count() const;
+  const RenderSettings& settings() const;
+
+  // Silhouettes S, B x height x width, row-major.
+  std::vector<float> render(std::span<const View> views);
+
+  struct MaskLossResult {
+    std::vector<float> loss;            // B
+    std::vector<float> grad_vertices;   // B x V x 3: dLoss_b / dV_camera
+    std::vector<float> silhouettes;     // B x H x W when asked for
+  };
+  // `labels`: B x height x width values of Label.
+  MaskLossResult mask_loss(std::span<const View> views, std::span<const std::uint8_t> labels,
+                           MaskLossKind kind, bool keep_silhouettes = false);
+
+  // Vertex gradients (B x V x 3, camera frame) for a given dL/dS image per view.
+  std::vector<float> backward(std::span<const View> views,
+                              std::span<const float> grad_silhouettes);
+
+  const RenderStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace copvk

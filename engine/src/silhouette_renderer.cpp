@@ -1,0 +1,467 @@
+#include "copvk/engine/silhouette_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "copvk/engine/buffer.h"
+#include "copvk/engine/command_stream.h"
+#include "copvk/engine/compute_pipeline.h"
+#include "copvk/engine/error.h"
+#include "copvk/engine/mesh_topology.h"
+
+namespace copvk {
+namespace {
+
+// Mirrors shaders/raster_params.glsl.
+struct RasterParams {
+  std::uint32_t n_images, n_vertices, n_faces, width, height, tiles_x, tiles_y, k_split;
+  float inv_sigma, d_max, r_max, near_z;
+  std::uint32_t seg_begin, seg_end, mode, n_pieces;
+};
+static_assert(sizeof(RasterParams) == 64);
+
+// Mirrors shaders/scan_params.glsl.
+struct ScanParams {
+  std::uint32_t n, n_blocks, result_index;
+};
+constexpr std::uint32_t kScanBlock = 2048;
+constexpr std::uint32_t kThreads = 256;
+constexpr std::uint32_t kMaxTileRowsWork = 16384;  // tiles one binning invocation may visit
+constexpr std::uint32_t kMaxIncidencePiece = 2048;
+constexpr std::uint32_t kViewFloats = 24;
+constexpr float kCutoffProbability = 1e-4f;  // SPEC.md: outside faces below this are skipped
+
+enum class Job { Forward, MaskLoss, GradImage };
+
+struct TileShape {
+  std::uint32_t w, h;
+};
+
+TileShape tile_for_subgroup(std::uint32_t size) {
+  switch (size) {
+    case 4: return {2, 2};
+    case 8: return {4, 2};
+    case 16: return {4, 4};
+    case 32: return {8, 4};
+    case 64: return {8, 8};
+    case 128: return {16, 8};
+    default: fail_device("unsupported subgroup size " + std::to_string(size));
+  }
+}
+
+std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
+  return static_cast<std::uint32_t>((a + b - 1) / b);
+}
+
+std::string mib(std::uint64_t bytes) { return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB"; }
+
+}  // namespace
+
+struct SilhouetteRenderer::Impl {
+  const Context& ctx;
+  RenderSettings settings;
+  std::uint32_t nv, nf;
+  TileShape tile;
+  std::uint32_t tiles_per_wg, tiles_x, tiles_y, k_split;
+  float d_max;
+  RenderStats stats;
+
+  Buffer vertices, faces, pieces, incidence, vertex_pieces;
+  std::uint32_t n_pieces;
+
+  ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
+      raster_forward, loss_partials, loss_reduce, raster_backward, face_gradients,
+      vertex_gradients;
+  CommandStream stream;
+
+  // Per-chunk buffers, grown on demand and kept.
+  std::map<std::string, Buffer> pool;
+
+  Impl(const Context& c, std::span<const float> v, std::span<const std::uint32_t> f,
+       const RenderSettings& s, std::vector<std::uint32_t> spec)
+      : ctx(c),
+        settings(s),
+        nv(static_cast<std::uint32_t>(v.size() / 3)),
+        nf(static_cast<std::uint32_t>(f.size() / 3)),
+        tile(tile_for_subgroup(c.limits().subgroup_size)),
+        tiles_per_wg(spec[3]),
+        tiles_x(div_up(s.width, tile.w)),
+        tiles_y(div_up(s.height, tile.h)),
+        k_split(std::max<std::uint32_t>(1, div_up(std::uint64_t(tiles_x) * tiles_y, kMaxTileRowsWork))),
+        d_max(s.sigma_px * std::log((1.0f - kCutoffProbability) / kCutoffProbability)),
+        project(c, "project_vertices", 3, sizeof(RasterParams), spec),
+        face_setup(c, "face_setup", 4, sizeof(RasterParams), spec),
+        bin_count(c, "bin_count", 4, sizeof(RasterParams), spec),
+        bin_fill(c, "bin_fill", 7, sizeof(RasterParams), spec),
+        scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams)),
+        scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
+        scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
+        raster_forward(c, "raster_forward", 5, sizeof(RasterParams), spec),
+        loss_partials(c, "mask_loss_partials", 3, sizeof(RasterParams), spec),
+        loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec),
+        raster_backward(c, "raster_backward", 10, sizeof(RasterParams), spec),
+        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec),
+        vertex_gradients(c, "vertex_gradients", 8, sizeof(RasterParams), spec),
+        stream(c, s.timestamps) {
+    vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
+    for (std::uint32_t i = 0; i < nv; ++i) {
+      float* out = vertices.as<float>() + 4 * i;
+      std::copy_n(v.data() + 3 * i, 3, out);
+      out[3] = 0;
+    }
+    faces = Buffer(c, std::size_t(nf) * 16, MemoryUse::Upload);
+    for (std::uint32_t i = 0; i < nf; ++i) {
+      std::uint32_t* out = faces.as<std::uint32_t>() + 4 * i;
+      std::copy_n(f.data() + 3 * i, 3, out);
+      out[3] = 0;
+    }
+    VertexIncidence topo = build_vertex_incidence(f, nv, kMaxIncidencePiece);
+    n_pieces = static_cast<std::uint32_t>(topo.pieces.size());
+    pieces = Buffer(c, topo.pieces.size() * 16, MemoryUse::Upload);
+    std::memcpy(pieces.mapped(), topo.pieces.data(), topo.pieces.size() * 16);
+    incidence = Buffer(c, topo.incidence.size() * 4, MemoryUse::Upload);
+    std::memcpy(incidence.mapped(), topo.incidence.data(), topo.incidence.size() * 4);
+    vertex_pieces = Buffer(c, topo.vertex_pieces.size() * 4, MemoryUse::Upload);
+    std::memcpy(vertex_pieces.mapped(), topo.vertex_pieces.data(), topo.vertex_pieces.size() * 4);
+  }
+
+  const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
+    Buffer& b = pool[name];
+    if (b.size() < bytes || !b.handle()) b = Buffer(ctx, std::max<std::size_t>(bytes, 4), use);
+    return b;
+  }
+
+  std::uint32_t pixels() const { return settings.width * settings.height; }
+
+  // Largest per-image footprint of any chunk buffer, which bounds the images per chunk.
+  std::size_t per_image_bytes() const {
+    return std::max({std::size_t(pixels()) * 4, std::size_t(nf) * 48,
+                     std::size_t(nf) * k_split * 24, std::size_t(nv) * 16,
+                     std::size_t(n_pieces) * 8, std::size_t(tiles_x) * tiles_y * 8});
+  }
+
+  RasterParams params(std::uint32_t n_images) const {
+    RasterParams p{};
+    p.n_images = n_images;
+    p.n_vertices = nv;
+    p.n_faces = nf;
+    p.width = settings.width;
+    p.height = settings.height;
+    p.tiles_x = tiles_x;
+    p.tiles_y = tiles_y;
+    p.k_split = k_split;
+    p.inv_sigma = 1.0f / settings.sigma_px;
+    p.d_max = d_max;
+    p.r_max = std::sqrt(d_max) + 0.05f;  // margin keeps binning conservative under rounding
+    p.near_z = settings.near_z;
+    p.n_pieces = n_pieces;
+    return p;
+  }
+
+  void dispatch_threads(const ComputePipeline& pipe, std::initializer_list<const Buffer*> bufs,
+                        const void* push, std::uint64_t threads, std::uint32_t per_group) {
+    std::uint64_t groups = (threads + per_group - 1) / per_group;
+    if (groups == 0) return;
+    std::uint32_t gx = static_cast<std::uint32_t>(std::min<std::uint64_t>(groups, 65535));
+    std::uint32_t gy = div_up(groups, gx);
+    stream.dispatch(pipe, bufs, push, gx, gy);
+  }
+
+  void scan(const Buffer& data, std::uint32_t n, std::uint32_t result_index, const Buffer& results,
+            const std::string& tag) {
+    ScanParams sp{n, div_up(n, kScanBlock), result_index};
+    const Buffer& sums = buffer(tag + ".block_sums", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
+    const Buffer& maxima = buffer(tag + ".block_max", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
+    dispatch_threads(scan_reduce, {&data, &sums, &maxima}, &sp, std::uint64_t(sp.n_blocks) * kThreads, kThreads);
+    stream.dispatch(scan_blocks, {&sums, &maxima, &data, &results}, &sp, 1);
+    dispatch_threads(scan_apply, {&data, &sums}, &sp, std::uint64_t(sp.n_blocks) * kThreads, kThreads);
+  }
+
+  void add_timings() {
+    for (const auto& [name, ms] : stream.timings()) {
+      auto it = std::find_if(stats.gpu_ms.begin(), stats.gpu_ms.end(),
+                             [&](const auto& e) { return e.first == name; });
+      if (it == stats.gpu_ms.end()) stats.gpu_ms.emplace_back(name, ms);
+      else it->second += ms;
+    }
+  }
+
+  void check_views(std::span<const View> views) const {
+    if (views.empty()) fail_input("no views to render (B = 0)");
+    for (std::size_t b = 0; b < views.size(); ++b) {
+      const View& v = views[b];
+      for (int i = 0; i < 16; ++i)
+        if (!std::isfinite(v.T_camera_from_object[i]))
+          fail_input("view " + std::to_string(b) + ": T_camera_from_object[" + std::to_string(i) +
+                     "] is not finite");
+      if (!std::isfinite(v.scale) || v.scale <= 0)
+        fail_input("view " + std::to_string(b) + ": scale must be a positive finite number");
+      const Intrinsics& k = v.K;
+      if (!(std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0 && k.fy > 0 &&
+            std::isfinite(k.cx) && std::isfinite(k.cy)))
+        fail_input("view " + std::to_string(b) +
+                   ": intrinsics need finite fx > 0, fy > 0, cx and cy");
+    }
+  }
+
+  void run(Job job, std::span<const View> views, std::span<const std::uint8_t> labels,
+           std::span<const float> grad_image, MaskLossKind kind, bool want_silhouettes,
+           MaskLossResult& out) {
+    check_views(views);
+    const std::size_t B = views.size();
+    if (job == Job::MaskLoss) {
+      if (labels.size() != B * pixels())
+        fail_input("labels hold " + std::to_string(labels.size()) + " values; expected B x H x W = " +
+                   std::to_string(B * pixels()));
+      for (std::size_t i = 0; i < labels.size(); ++i)
+        if (labels[i] > 2)
+          fail_input("label " + std::to_string(int(labels[i])) + " at pixel " + std::to_string(i) +
+                     " is not 0 (background), 1 (object) or 2 (ignored)");
+    }
+    if (job == Job::GradImage && grad_image.size() != B * pixels())
+      fail_input("dL/dS holds " + std::to_string(grad_image.size()) +
+                 " values; expected B x H x W = " + std::to_string(B * pixels()));
+    stats = RenderStats{};
+    stats.images = B;
+    if (want_silhouettes) out.silhouettes.assign(B * pixels(), 0.0f);
+    if (job != Job::Forward) {
+      out.grad_vertices.assign(B * std::size_t(nv) * 3, 0.0f);
+      out.loss.assign(job == Job::MaskLoss ? B : 0, 0.0f);
+    }
+    const std::size_t limit = ctx.limits().max_storage_buffer_range;
+    std::size_t chunk = std::min<std::size_t>(
+        {B, settings.max_chunk_images, std::max<std::size_t>(1, limit / per_image_bytes())});
+    for (std::size_t first = 0; first < B;) {
+      std::size_t n = std::min(chunk, B - first);
+      if (run_chunk(job, views.subspan(first, n), labels, grad_image, kind, want_silhouettes,
+                    first, out)) {
+        first += n;
+        ++stats.chunks;
+      } else if (n > 1) {
+        chunk = n / 2;
+      } else {
+        fail_device("view " + std::to_string(first) + " bins more (face, tile) pairs than fit the "
+                    "device's " + mib(limit) + " storage buffers; lower the render size");
+      }
+    }
+  }
+
+  bool run_chunk(Job job, std::span<const View> views, std::span<const std::uint8_t> all_labels,
+                 std::span<const float> all_grad, MaskLossKind kind, bool want_silhouettes,
+                 std::size_t first, MaskLossResult& out) {
+    const std::uint32_t n = static_cast<std::uint32_t>(views.size());
+    const std::uint32_t tiles = n * tiles_x * tiles_y;
+    const std::uint32_t face_slots = n * nf * k_split;
+    const std::size_t px = std::size_t(n) * pixels();
+    RasterParams p = params(n);
+
+    const Buffer& view_buf = buffer("views", std::size_t(n) * kViewFloats * 4, MemoryUse::Upload);
+    for (std::uint32_t b = 0; b < n; ++b) {
+      float* o = view_buf.as<float>() + b * kViewFloats;
+      std::copy(views[b].T_camera_from_object.begin(), views[b].T_camera_from_object.end(), o);
+      const Intrinsics& k = views[b].K;
+      const float extra[8] = {k.fx, k.fy, k.cx, k.cy, views[b].scale, 0, 0, 0};
+      std::copy(extra, extra + 8, o + 16);
+    }
+    const Buffer& projected = buffer("projected", std::size_t(n) * nv * 16, MemoryUse::Device);
+    const Buffer& face_data = buffer("face_data", std::size_t(n) * nf * 48, MemoryUse::Device);
+    const Buffer& face_rect = buffer("face_rect", std::size_t(n) * nf * 16, MemoryUse::Device);
+    const Buffer& tile_offset = buffer("tile_offset", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
+    const Buffer& entry_offset = buffer("entry_offset", (std::size_t(face_slots) + 1) * 4, MemoryUse::Device);
+    const Buffer& results = buffer("results", 16, MemoryUse::Readback);
+
+    stream.begin();
+    stream.fill(tile_offset, 0);
+    dispatch_threads(project, {&vertices, &view_buf, &projected}, &p, std::uint64_t(n) * nv, kThreads);
+    dispatch_threads(face_setup, {&faces, &projected, &face_data, &face_rect}, &p,
+                     std::uint64_t(n) * nf, kThreads);
+    dispatch_threads(bin_count, {&face_data, &face_rect, &tile_offset, &entry_offset}, &p,
+                     face_slots, kThreads);
+    scan(entry_offset, face_slots, 0, results, "entry_scan");
+    scan(tile_offset, tiles, 2, results, "tile_scan");
+    stream.submit_and_wait();
+    add_timings();
+    const std::uint32_t* totals = results.as<std::uint32_t>();
+    const std::size_t entries = totals[0];
+    const std::size_t max_list = totals[3];
+    if (entries * 24 > ctx.limits().max_storage_buffer_range) return false;
+    stats.list_entries += entries;
+    stats.max_tile_list = std::max(stats.max_tile_list, max_list);
+
+    const Buffer& tile_cursor = buffer("tile_cursor", std::size_t(tiles) * 4, MemoryUse::Device);
+    const Buffer& entry_face = buffer("entry_face", entries * 4, MemoryUse::Device);
+    const Buffer& tile_list = buffer("tile_list", entries * 4, MemoryUse::Device);
+    const Buffer& transmit = buffer("transmit", px * 4, MemoryUse::Device);
+    const std::uint32_t tile_groups = div_up(tiles, tiles_per_wg);
+    const std::uint32_t passes =
+        std::max<std::uint32_t>(1, div_up(max_list, settings.max_list_pass));
+
+    stream.begin();
+    stream.fill(tile_cursor, 0);
+    dispatch_threads(bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset,
+                                &entry_face, &tile_list},
+                     &p, face_slots, kThreads);
+    for (std::uint32_t s = 0; s < passes; ++s) {
+      p.seg_begin = s * settings.max_list_pass;
+      p.seg_end = p.seg_begin + settings.max_list_pass;
+      dispatch_threads(raster_forward, {&face_data, &tile_offset, &tile_list, &entry_face, &transmit},
+                       &p, tile_groups, 1);
+    }
+    const Buffer* silhouettes = nullptr;
+    if (want_silhouettes) {
+      silhouettes = &buffer("silhouettes", px * 4, MemoryUse::Readback);
+      stream.copy(transmit, *silhouettes, px * 4);
+    }
+    const Buffer* loss_out = nullptr;
+    const Buffer* grad_out = nullptr;
+    const Buffer* status = nullptr;
+    if (job != Job::Forward) {
+      const Buffer& labels = buffer("labels", div_up(px, 4) * std::size_t(4), MemoryUse::Upload);
+      const Buffer& grad_image =
+          buffer("grad_image", job == Job::GradImage ? px * 4 : 4, MemoryUse::Upload);
+      if (job == Job::MaskLoss) {
+        auto* words = labels.as<std::uint32_t>();
+        std::memset(words, 0, div_up(px, 4) * std::size_t(4));
+        const std::uint8_t* src = all_labels.data() + first * pixels();
+        for (std::size_t i = 0; i < px; ++i) words[i >> 2] |= std::uint32_t(src[i]) << (8 * (i & 3));
+      } else {
+        std::memcpy(grad_image.mapped(), all_grad.data() + first * pixels(), px * 4);
+      }
+      const Buffer& tile_partials = buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
+      loss_out = &buffer("image_loss", std::size_t(n) * 16, MemoryUse::Readback);
+      const Buffer& entry_grad = buffer("entry_grad", entries * 24, MemoryUse::Device);
+      const Buffer& face_grad = buffer("face_grad", std::size_t(face_slots) * 24, MemoryUse::Device);
+      const Buffer& piece_grad = buffer("piece_grad", std::size_t(n) * n_pieces * 8, MemoryUse::Device);
+      grad_out = &buffer("vertex_grad", std::size_t(n) * nv * 16, MemoryUse::Readback);
+      status = &buffer("status", 16, MemoryUse::Readback);
+      std::memset(status->mapped(), 0, 16);
+      if (job == Job::MaskLoss) {
+        p.mode = kind == MaskLossKind::Normalized ? 0 : 1;
+        dispatch_threads(loss_partials, {&transmit, &labels, &tile_partials}, &p, tile_groups, 1);
+        dispatch_threads(loss_reduce, {&tile_partials, loss_out}, &p, n, 1);
+      }
+      stream.fill(entry_grad, 0);
+      p.mode = job == Job::MaskLoss ? 0 : 1;
+      for (std::uint32_t s = 0; s < passes; ++s) {
+        p.seg_begin = s * settings.max_list_pass;
+        p.seg_end = p.seg_begin + settings.max_list_pass;
+        dispatch_threads(raster_backward,
+                         {&face_data, &tile_offset, &tile_list, &entry_face, &transmit, &labels,
+                          loss_out, &grad_image, &entry_grad, status},
+                         &p, tile_groups, 1);
+      }
+      dispatch_threads(face_gradients, {&entry_offset, &entry_grad, &face_grad}, &p, face_slots, kThreads);
+      p.mode = 0;
+      dispatch_threads(vertex_gradients,
+                       {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
+                        &view_buf, grad_out},
+                       &p, std::uint64_t(n) * n_pieces, kThreads);
+      p.mode = 1;
+      dispatch_threads(vertex_gradients,
+                       {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
+                        &view_buf, grad_out},
+                       &p, std::uint64_t(n) * nv, kThreads);
+    }
+    stream.submit_and_wait();
+    add_timings();
+
+    if (status && status->as<std::uint32_t>()[0] != 0)
+      fail_device("the device ran the backward pass with a subgroup size other than the " +
+                  std::to_string(ctx.limits().subgroup_size) + " it reports");
+    if (silhouettes) {
+      const float* t = silhouettes->as<float>();
+      float* o = out.silhouettes.data() + first * pixels();
+      for (std::size_t i = 0; i < px; ++i) o[i] = 1.0f - t[i];
+    }
+    if (job == Job::MaskLoss)
+      for (std::uint32_t b = 0; b < n; ++b) out.loss[first + b] = loss_out->as<float>()[4 * b];
+    if (grad_out) {
+      const float* g = grad_out->as<float>();
+      float* o = out.grad_vertices.data() + first * std::size_t(nv) * 3;
+      for (std::size_t i = 0; i < std::size_t(n) * nv; ++i)
+        for (int c = 0; c < 3; ++c) o[3 * i + c] = g[4 * i + c];
+    }
+    return true;
+  }
+};
+
+namespace {
+
+std::vector<std::uint32_t> specialization(const Context& c) {
+  const std::uint32_t sub = c.limits().subgroup_size;
+  const TileShape t = tile_for_subgroup(sub);
+  const std::uint32_t tiles_per_wg = std::max<std::uint32_t>(1, 64 / sub);
+  return {sub * tiles_per_wg, t.w, t.h, tiles_per_wg};
+}
+
+void check_mesh(const Context& c, std::span<const float> v, std::span<const std::uint32_t> f,
+                const RenderSettings& s) {
+  if (v.size() % 3 != 0) fail_input("mesh vertices must be xyz triples");
+  if (f.size() % 3 != 0) fail_input("mesh faces must be index triples");
+  if (v.empty()) fail_input("mesh has no vertices");
+  if (f.empty()) fail_input("mesh has no faces");
+  if (v.size() / 3 > (1u << 28) || f.size() / 3 > (1u << 28)) fail_input("mesh is too large");
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      fail_input("mesh vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
+  const std::size_t nv = v.size() / 3;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f[i] >= nv)
+      fail_input("mesh face " + std::to_string(i / 3) + " uses vertex " + std::to_string(f[i]) +
+                 " but the mesh has " + std::to_string(nv) + " vertices");
+  if (s.width == 0 || s.height == 0) fail_input("render size must be at least 1x1");
+  if (!(std::isfinite(s.sigma_px) && s.sigma_px > 0)) fail_input("sigma must be a positive number");
+  if (!(std::isfinite(s.near_z) && s.near_z > 0)) fail_input("near_z must be a positive number");
+  if (s.max_list_pass == 0 || s.max_list_pass > 32768)
+    fail_input("max_list_pass must be between 1 and 32768");
+  if (s.max_chunk_images == 0) fail_input("max_chunk_images must be at least 1");
+  const std::uint64_t image_bytes = std::uint64_t(s.width) * s.height * 4;
+  const std::uint64_t limit = c.limits().max_storage_buffer_range;
+  if (image_bytes > limit || std::uint64_t(s.width) * s.height > (1u << 30))
+    fail_input("render size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+               " needs " + mib(image_bytes) + " per image, more than this device's largest "
+               "storage buffer (" + mib(limit) + ")");
+  if (std::uint64_t(f.size() / 3) * 48 > limit)
+    fail_input("mesh has too many faces for one image's buffers on this device");
+}
+
+}  // namespace
+
+SilhouetteRenderer::SilhouetteRenderer(const Context& context, std::span<const float> vertices,
+                                       std::span<const std::uint32_t> faces,
+                                       const RenderSettings& settings) {
+  check_mesh(context, vertices, faces, settings);
+  impl_ = std::make_unique<Impl>(context, vertices, faces, settings, specialization(context));
+}
+
+SilhouetteRenderer::~SilhouetteRenderer() = default;
+
+std::uint32_t SilhouetteRenderer::vertex_count() const { return impl_->nv; }
+std::uint32_t SilhouetteRenderer::face_count() const { return impl_->nf; }
+const RenderSettings& SilhouetteRenderer::settings() const { return impl_->settings; }
+const RenderStats& SilhouetteRenderer::stats() const { return impl_->stats; }
+
+std::vector<float> SilhouetteRenderer::render(std::span<const View> views) {
+  MaskLossResult out;
+  impl_->run(Job::Forward, views, {}, {}, MaskLossKind::Normalized, true, out);
+  return std::move(out.silhouettes);
+}
+
+SilhouetteRenderer::MaskLossResult SilhouetteRenderer::mask_loss(
+    std::span<const View> views, std::span<const std::uint8_t> labels, MaskLossKind kind,
+    bool keep_silhouettes) {
+  MaskLossResult out;
+  impl_->run(Job::MaskLoss, views, labels, {}, kind, keep_silhouettes, out);
+  return out;
+}
+
+std::vector<float> SilhouetteRenderer::backward(std::span<const View> views,
+                                                std::span<const float> grad_silhouettes) {
+  MaskLossResult out;
+  impl_->run(Job::GradImage, views, {}, grad_silhouettes, MaskLossKind::Normalized, false, out);
+  return std::move(out.grad_vertices);
+}
+
+}  // namespace copvk

@@ -1,0 +1,30 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Per (image, face, k): counts the tiles this invocation bins the face into, and counts the
+// face in each of those tiles' lists.
+#include "raster_params.glsl"
+#include "triangle.glsl"
+#include "tiles.glsl"
+#include "binning.glsl"
+layout(local_size_x = 256) in;
+layout(std430, binding = 0) readonly buffer FaceData { vec4 face_data[]; };
+layout(std430, binding = 1) readonly buffer FaceRect { uvec4 face_rect[]; };
+layout(std430, binding = 2) buffer TileCount { uint tile_count[]; };
+layout(std430, binding = 3) writeonly buffer EntryCount { uint entry_count[]; };
+
+void main() {
+  uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
+  if (id >= pc.n_images * pc.n_faces * pc.k_split) return;
+  uint face = id / pc.k_split, k = id % pc.k_split;
+  uint b = face / pc.n_faces;
+  uvec4 rect = face_rect[face];
+  Triangle tri = unpack_triangle(face_data[3u * face], face_data[3u * face + 1u],
+                                 face_data[3u * face + 2u]);
+  uint tiles_per_image = pc.tiles_x * pc.tiles_y;
+  uint n = 0u;
+  FOR_EACH_TOUCHED_TILE(rect, tri, k, {
+    atomicAdd(tile_count[b * tiles_per_image + ty * pc.tiles_x + tx], 1u);
+    ++n;
+  })
+  entry_count[id] = n;
+}

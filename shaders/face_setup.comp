@@ -1,0 +1,52 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Per (image, face): the screen-space triangle and the rectangle of tiles its grown bounding
+// box covers (empty when the face is culled).
+#include "raster_params.glsl"
+#include "triangle.glsl"
+#include "tiles.glsl"
+layout(local_size_x = 256) in;
+layout(std430, binding = 0) readonly buffer Faces { uvec4 faces[]; };
+layout(std430, binding = 1) readonly buffer Projected { vec4 projected[]; };
+layout(std430, binding = 2) writeonly buffer FaceData { vec4 face_data[]; };
+layout(std430, binding = 3) writeonly buffer FaceRect { uvec4 face_rect[]; };
+
+const uvec4 EMPTY_RECT = uvec4(1u, 1u, 0u, 0u);
+
+void main() {
+  uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
+  if (id >= pc.n_images * pc.n_faces) return;
+  uint b = id / pc.n_faces;
+  uvec4 f = faces[id % pc.n_faces];
+  vec4 pa = projected[b * pc.n_vertices + f.x];
+  vec4 pb = projected[b * pc.n_vertices + f.y];
+  vec4 pcv = projected[b * pc.n_vertices + f.z];
+  if (min(pa.z, min(pb.z, pcv.z)) < pc.near_z) {
+    face_data[3u * id + 1u] = vec4(0.0);
+    face_rect[id] = EMPTY_RECT;
+    return;
+  }
+  vec2 a = pa.xy, bb = pb.xy, c = pcv.xy;
+  float area2 = cross2(bb - a, c - a);
+  vec3 len2 = vec3(dot(bb - a, bb - a), dot(c - bb, c - bb), dot(a - c, a - c));
+  vec3 inv_len2 = vec3(len2.x > 0.0 ? 1.0 / len2.x : 0.0, len2.y > 0.0 ? 1.0 / len2.y : 0.0,
+                       len2.z > 0.0 ? 1.0 / len2.z : 0.0);
+  face_data[3u * id + 0u] = vec4(a, bb);
+  face_data[3u * id + 1u] = vec4(c, sign(area2), 1.0);
+  face_data[3u * id + 2u] = vec4(inv_len2, 0.0);
+
+  // Pixel x has its centre at x + 0.5; keep pixels whose centre is within r_max of the box.
+  vec2 lo = min(a, min(bb, c)) - pc.r_max - 0.5;
+  vec2 hi = max(a, max(bb, c)) + pc.r_max - 0.5;
+  if (hi.x < 0.0 || hi.y < 0.0 || lo.x > float(pc.width - 1u) || lo.y > float(pc.height - 1u)) {
+    face_rect[id] = EMPTY_RECT;
+    return;
+  }
+  uvec2 first = uvec2(max(ceil(lo), vec2(0.0)));
+  uvec2 last = uvec2(min(floor(hi), vec2(pc.width - 1u, pc.height - 1u)));
+  if (first.x > last.x || first.y > last.y) {
+    face_rect[id] = EMPTY_RECT;
+    return;
+  }
+  face_rect[id] = uvec4(first.x / TILE_W, first.y / TILE_H, last.x / TILE_W, last.y / TILE_H);
+}

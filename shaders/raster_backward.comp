@@ -1,0 +1,81 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Exact backward of the soft silhouette, one tile per subgroup. For every entry of the tile's
+// list, dL/dd_f = G * (-1/sigma) * p_f * (1 - S) at each pixel is chained to the two vertices
+// of the nearest edge, summed over the tile with subgroupAdd and stored once per entry: no
+// atomics, and the sum does not depend on scheduling. G = dL/dS comes from the mask loss
+// (labels + per-image scale) or from a given image.
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_vote : require
+#include "raster_params.glsl"
+#include "triangle.glsl"
+#include "tiles.glsl"
+#include "tile_pixel.glsl"
+layout(std430, binding = 0) readonly buffer FaceData { vec4 face_data[]; };
+layout(std430, binding = 1) readonly buffer TileOffset { uint tile_offset[]; };
+layout(std430, binding = 2) readonly buffer TileList { uint tile_list[]; };
+layout(std430, binding = 3) readonly buffer EntryFace { uint entry_face[]; };
+layout(std430, binding = 4) readonly buffer Transmit { float transmit[]; };
+layout(std430, binding = 5) readonly buffer Labels { uint labels[]; };
+layout(std430, binding = 6) readonly buffer ImageLoss { vec4 image_loss[]; };
+layout(std430, binding = 7) readonly buffer GradImage { float grad_image[]; };
+layout(std430, binding = 8) writeonly buffer EntryGrad { vec2 entry_grad[]; };
+layout(std430, binding = 9) buffer Status { uint status[]; };
+#include "labels.glsl"
+
+void main() {
+  TilePixel t = tile_pixel();
+  if (!tile_exists(t)) return;
+  if (gl_SubgroupSize != TILE_W * TILE_H) {
+    if (subgroupElect()) atomicOr(status[0], 1u);  // the host chose tiles for another size
+    return;
+  }
+  float one_minus_s = t.in_image ? transmit[t.index] : 1.0;
+  float g = 0.0;
+  if (t.in_image) {
+    if (pc.mode == MODE_GRAD_FROM_LABELS) {
+      uint label = label_at(t.index);
+      float keep = label == LABEL_IGNORED ? 0.0 : 1.0;
+      float ref = label == LABEL_OBJECT ? 1.0 : 0.0;
+      g = image_loss[t.image].w * keep * (keep * (1.0 - one_minus_s) - ref);
+    } else {
+      g = grad_image[t.index];
+    }
+  }
+  bool live = t.in_image && g != 0.0 && one_minus_s >= SATURATED;
+  if (subgroupAll(!live)) return;
+  float coef = live ? -g * pc.inv_sigma * one_minus_s : 0.0;
+
+  uint list_begin = tile_offset[t.tile];
+  uint list_end = tile_offset[t.tile + 1u];
+  uint begin = min(list_begin + pc.seg_begin, list_end);
+  uint end = min(list_begin + pc.seg_end, list_end);
+  vec2 p = vec2(t.pixel) + 0.5;
+  for (uint i = begin; i < end; ++i) {
+    uint e = tile_list[i];
+    uint face = entry_face[e];
+    Triangle tri = unpack_triangle(face_data[3u * face], face_data[3u * face + 1u],
+                                   face_data[3u * face + 2u]);
+    uint edge;
+    float s;
+    vec2 diff;
+    float d = signed_sq_distance(p, tri, edge, s, diff);
+    float dl_dd = 0.0;
+    if (d < pc.d_max) dl_dd = coef / (1.0 + exp(d * pc.inv_sigma));  // coef * p_f
+    // d = +-|diff|^2 with diff = p - (P0 + s (P1 - P0)):
+    // dd/dP0 = -+2 diff (1 - s), dd/dP1 = -+2 diff s.
+    vec2 w = (d < 0.0 ? 2.0 : -2.0) * dl_dd * diff;
+    vec2 g0 = w * (1.0 - s), g1 = w * s;
+    vec2 ga = edge == 0u ? g0 : (edge == 2u ? g1 : vec2(0.0));
+    vec2 gb = edge == 0u ? g1 : (edge == 1u ? g0 : vec2(0.0));
+    vec2 gc = edge == 1u ? g1 : (edge == 2u ? g0 : vec2(0.0));
+    ga = subgroupAdd(ga);
+    gb = subgroupAdd(gb);
+    gc = subgroupAdd(gc);
+    if (subgroupElect()) {
+      entry_grad[3u * e + 0u] = ga;
+      entry_grad[3u * e + 1u] = gb;
+      entry_grad[3u * e + 2u] = gc;
+    }
+  }
+}

@@ -1,0 +1,48 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Gathers face-corner gradients into vertices. Each vertex's (face, corner) incidences are cut
+// into pieces of bounded length so no loop gets long.
+//   mode 0: per (image, piece), sum the corner gradients of the piece's incidences (all k).
+//   mode 1: per (image, vertex), sum its pieces and chain d(u, v)/d(x, y, z) of the projection
+//           u = fx x / z + cx, v = fy y / z + cy into camera-frame gradients.
+#include "raster_params.glsl"
+#include "views.glsl"
+layout(local_size_x = 256) in;
+layout(std430, binding = 0) readonly buffer Pieces { uvec4 pieces[]; };        // (begin, end, 0, 0)
+layout(std430, binding = 1) readonly buffer Incidence { uint incidence[]; };   // face * 4 + corner
+layout(std430, binding = 2) readonly buffer VertexPieces { uint vertex_pieces[]; };  // nv + 1
+layout(std430, binding = 3) readonly buffer FaceGrad { vec2 face_grad[]; };
+layout(std430, binding = 4) buffer PieceGrad { vec2 piece_grad[]; };
+layout(std430, binding = 5) readonly buffer Projected { vec4 projected[]; };
+layout(std430, binding = 6) readonly buffer Views { View views[]; };
+layout(std430, binding = 7) writeonly buffer VertexGrad { vec4 vertex_grad[]; };
+
+void main() {
+  uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
+  if (pc.mode == 0u) {
+    if (id >= pc.n_images * pc.n_pieces) return;
+    uint b = id / pc.n_pieces;
+    uvec4 piece = pieces[id % pc.n_pieces];
+    vec2 sum = vec2(0.0);
+    for (uint i = piece.x; i < piece.y; ++i) {
+      uint face = incidence[i] >> 2u, corner = incidence[i] & 3u;
+      uint first = (b * pc.n_faces + face) * pc.k_split;
+      for (uint k = 0u; k < pc.k_split; ++k) sum += face_grad[3u * (first + k) + corner];
+    }
+    piece_grad[id] = sum;
+    return;
+  }
+  if (id >= pc.n_images * pc.n_vertices) return;
+  uint b = id / pc.n_vertices, v = id % pc.n_vertices;
+  vec2 g = vec2(0.0);
+  for (uint i = vertex_pieces[v]; i < vertex_pieces[v + 1u]; ++i) g += piece_grad[b * pc.n_pieces + i];
+  vec3 out_grad = vec3(0.0);
+  if (g != vec2(0.0)) {
+    vec4 q = projected[id];
+    vec4 k = views[b].intrinsics;
+    float inv_z = 1.0 / q.z;
+    out_grad = vec3(g.x * k.x * inv_z, g.y * k.y * inv_z,
+                    -(g.x * (q.x - k.z) + g.y * (q.y - k.w)) * inv_z);
+  }
+  vertex_grad[id] = vec4(out_grad, 0.0);
+}

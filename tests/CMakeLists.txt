@@ -1,0 +1,39 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+add_library(copvk_reference STATIC
+  reference/soft_silhouette_reference.cpp)
+target_include_directories(copvk_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(copvk_reference PUBLIC copvk::engine)
+
+add_executable(copvk_tests
+  test_main.cpp
+  support/test_context.cpp
+  support/scenes.cpp
+  test_silhouette_forward.cpp
+  test_silhouette_backward.cpp
+  test_dense_mesh.cpp
+  test_embedding.cpp
+  test_errors.cpp
+  ${COPVK_EXTRA_TEST_SOURCES})
+target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine Catch2::Catch2
+                      ${COPVK_EXTRA_TEST_LIBRARIES})
+
+# Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).
+set(test_environment "COPVK_VALIDATION=1")
+catch_discover_tests(copvk_tests
+  TEST_SPEC "~[data]"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  PROPERTIES ENVIRONMENT "${test_environment}" LABELS engine)
+catch_discover_tests(copvk_tests
+  TEST_SPEC "[data]"
+  TEST_PREFIX "data: "
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  PROPERTIES ENVIRONMENT "${test_environment}" LABELS data)
+
+find_program(SPIRV_VAL spirv-val REQUIRED)
+add_test(NAME spirv_val
+  COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DTARGET_ENV=${COPVK_SHADER_TARGET_ENV}
+          "-DMODULES=${COPVK_SPIRV_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/run_spirv_val.cmake)
+set_tests_properties(spirv_val PROPERTIES LABELS engine)

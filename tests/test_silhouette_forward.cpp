@@ -1,0 +1,78 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "support/scenes.h"
+#include "support/test_context.h"
+
+using namespace copvk;
+
+namespace {
+
+double max_abs_difference(const std::vector<float>& gpu, const std::vector<double>& ref,
+                          std::size_t offset) {
+  double worst = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i)
+    worst = std::max(worst, std::abs(double(gpu[offset + i]) - ref[i]));
+  return worst;
+}
+
+void check_forward(const test::Mesh& mesh, int width, int height, float focal, int views,
+                   std::uint32_t seed, RenderSettings settings = {}) {
+  settings.width = width;
+  settings.height = height;
+  SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, settings);
+  std::mt19937 rng(seed);
+  std::vector<View> batch;
+  for (int i = 0; i < views; ++i) batch.push_back(test::random_view(rng, 3.0f, focal, width, height));
+  const std::vector<float> gpu = renderer.render(batch);
+  REQUIRE(gpu.size() == std::size_t(views) * width * height);
+  for (int b = 0; b < views; ++b) {
+    auto ref = reference::silhouette(test::reference_scene(mesh, batch[b], width, height,
+                                                           settings.sigma_px));
+    double covered = 0;
+    for (double s : ref.silhouette) covered += s;
+    INFO("view " << b << " covers " << covered << " px");
+    CHECK(covered > 10);  // the object is in view: the comparison means something
+    CHECK(max_abs_difference(gpu, ref.silhouette, std::size_t(b) * width * height) <= 1e-4);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("forward matches the brute-force reference on a sphere", "[forward]") {
+  check_forward(test::icosphere(2), 48, 40, 40.0f, 5, 1);
+}
+
+TEST_CASE("forward matches the reference on concave boxes and a triangle soup", "[forward]") {
+  check_forward(test::two_boxes(), 41, 37, 45.0f, 4, 2);
+  check_forward(test::triangle_soup(60, 3), 40, 44, 40.0f, 4, 3);
+}
+
+TEST_CASE("forward matches the reference with another blur and split list passes", "[forward]") {
+  RenderSettings s;
+  s.sigma_px = 4.0f;
+  s.max_list_pass = 3;  // many passes per tile: the pass boundaries must not change results
+  s.max_chunk_images = 2;  // several submissions per batch
+  check_forward(test::icosphere(1), 36, 36, 35.0f, 5, 4, s);
+}
+
+TEST_CASE("faces behind the near plane are skipped and empty views are blank", "[forward]") {
+  test::Mesh mesh = test::two_boxes();
+  RenderSettings s;
+  s.width = 32;
+  s.height = 32;
+  SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, s);
+  View behind;
+  behind.T_camera_from_object = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -3, 0, 0, 0, 1};
+  behind.K = {30, 30, 16, 16};
+  View aside = behind;
+  aside.T_camera_from_object[3] = 50;  // far to the side: nothing projects into the image
+  aside.T_camera_from_object[11] = 3;
+  std::vector<View> views = {behind, aside};
+  auto sil = renderer.render(views);
+  double total = 0;
+  for (float v : sil) total += v;
+  CHECK(total == 0.0);
+}
