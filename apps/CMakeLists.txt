@@ -1,3 +1,4 @@
-if(COPVK_WITH_IO)
-  add_subdirectory(io)
+add_subdirectory(io)
+if(COPVK_BUILD_APPS)
+  add_subdirectory(copvk)
 endif()

@@ -18,8 +18,8 @@ void main() {
   uint face = id / pc.k_split, k = id % pc.k_split;
   uint b = face / pc.n_faces;
   uvec4 rect = face_rect[face];
-  Triangle tri = unpack_triangle(face_data[3u * face], face_data[3u * face + 1u],
-                                 face_data[3u * face + 2u]);
+  vec4 t0 = face_data[2u * face], t1 = face_data[2u * face + 1u];
+  Triangle tri = unpack_triangle(t0, t1);
   uint tiles_per_image = pc.tiles_x * pc.tiles_y;
   uint n = 0u;
   FOR_EACH_TOUCHED_TILE(rect, tri, k, {

@@ -1,7 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Per (image, face, k): writes the face's list entries (face-major, at the scanned offsets) and
-// links each into its tile's list (tile-major, at the scanned tile offsets).
+// Per (image, face, k): puts the face into each touched tile's list (tile-major, at the scanned
+// tile offsets: the triangle itself, so raster loops read in order) and records, face-major at
+// the scanned entry offsets, where each of its entries went (for the gradient gather).
 #include "raster_params.glsl"
 #include "triangle.glsl"
 #include "tiles.glsl"
@@ -12,8 +13,8 @@ layout(std430, binding = 1) readonly buffer FaceRect { uvec4 face_rect[]; };
 layout(std430, binding = 2) readonly buffer TileOffset { uint tile_offset[]; };
 layout(std430, binding = 3) buffer TileCursor { uint tile_cursor[]; };
 layout(std430, binding = 4) readonly buffer EntryOffset { uint entry_offset[]; };
-layout(std430, binding = 5) writeonly buffer EntryFace { uint entry_face[]; };
-layout(std430, binding = 6) writeonly buffer TileList { uint tile_list[]; };
+layout(std430, binding = 5) writeonly buffer EntryPosition { uint entry_position[]; };
+layout(std430, binding = 6) writeonly buffer TileList { vec4 tile_list[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
@@ -21,15 +22,17 @@ void main() {
   uint face = id / pc.k_split, k = id % pc.k_split;
   uint b = face / pc.n_faces;
   uvec4 rect = face_rect[face];
-  Triangle tri = unpack_triangle(face_data[3u * face], face_data[3u * face + 1u],
-                                 face_data[3u * face + 2u]);
+  vec4 t0 = face_data[2u * face], t1 = face_data[2u * face + 1u];
+  Triangle tri = unpack_triangle(t0, t1);
   uint tiles_per_image = pc.tiles_x * pc.tiles_y;
   uint e = entry_offset[id];
   FOR_EACH_TOUCHED_TILE(rect, tri, k, {
     uint tile = b * tiles_per_image + ty * pc.tiles_x + tx;
     uint slot = atomicAdd(tile_cursor[tile], 1u);
-    entry_face[e] = face;
-    tile_list[tile_offset[tile] + slot] = e;
+    uint position = tile_offset[tile] + slot;
+    entry_position[e] = position;
+    tile_list[2u * position] = t0;
+    tile_list[2u * position + 1u] = t1;
     ++e;
   })
 }

@@ -22,18 +22,14 @@ void main() {
   vec4 pb = projected[b * pc.n_vertices + f.y];
   vec4 pcv = projected[b * pc.n_vertices + f.z];
   if (min(pa.z, min(pb.z, pcv.z)) < pc.near_z) {
-    face_data[3u * id + 1u] = vec4(0.0);
+    face_data[2u * id + 1u] = vec4(0.0);
     face_rect[id] = EMPTY_RECT;
     return;
   }
   vec2 a = pa.xy, bb = pb.xy, c = pcv.xy;
   float area2 = cross2(bb - a, c - a);
-  vec3 len2 = vec3(dot(bb - a, bb - a), dot(c - bb, c - bb), dot(a - c, a - c));
-  vec3 inv_len2 = vec3(len2.x > 0.0 ? 1.0 / len2.x : 0.0, len2.y > 0.0 ? 1.0 / len2.y : 0.0,
-                       len2.z > 0.0 ? 1.0 / len2.z : 0.0);
-  face_data[3u * id + 0u] = vec4(a, bb);
-  face_data[3u * id + 1u] = vec4(c, sign(area2), 1.0);
-  face_data[3u * id + 2u] = vec4(inv_len2, 0.0);
+  face_data[2u * id + 0u] = vec4(a, bb);
+  face_data[2u * id + 1u] = vec4(c, sign(area2), 0.0);
 
   // Pixel x has its centre at x + 0.5; keep pixels whose centre is within r_max of the box.
   vec2 lo = min(a, min(bb, c)) - pc.r_max - 0.5;

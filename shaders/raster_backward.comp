@@ -2,25 +2,25 @@
 #extension GL_GOOGLE_include_directive : require
 // Exact backward of the soft silhouette, one tile per subgroup. For every entry of the tile's
 // list, dL/dd_f = G * (-1/sigma) * p_f * (1 - S) at each pixel is chained to the two vertices
-// of the nearest edge, summed over the tile with subgroupAdd and stored once per entry: no
-// atomics, and the sum does not depend on scheduling. G = dL/dS comes from the mask loss
+// of the nearest edge, summed over the tile with subgroupAdd and stored once per list position:
+// no atomics, and the sum does not depend on scheduling. G = dL/dS comes from the mask loss
 // (labels + per-image scale) or from a given image.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_vote : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "raster_params.glsl"
 #include "triangle.glsl"
 #include "tiles.glsl"
 #include "tile_pixel.glsl"
-layout(std430, binding = 0) readonly buffer FaceData { vec4 face_data[]; };
-layout(std430, binding = 1) readonly buffer TileOffset { uint tile_offset[]; };
-layout(std430, binding = 2) readonly buffer TileList { uint tile_list[]; };
-layout(std430, binding = 3) readonly buffer EntryFace { uint entry_face[]; };
-layout(std430, binding = 4) readonly buffer Transmit { float transmit[]; };
-layout(std430, binding = 5) readonly buffer Labels { uint labels[]; };
-layout(std430, binding = 6) readonly buffer ImageLoss { vec4 image_loss[]; };
-layout(std430, binding = 7) readonly buffer GradImage { float grad_image[]; };
-layout(std430, binding = 8) writeonly buffer EntryGrad { vec2 entry_grad[]; };
-layout(std430, binding = 9) buffer Status { uint status[]; };
+layout(std430, binding = 0) readonly buffer TileOffset { uint tile_offset[]; };
+layout(std430, binding = 1) readonly buffer TileList { float tile_words[]; };
+layout(std430, binding = 2) readonly buffer Transmit { float transmit[]; };
+layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
+layout(std430, binding = 4) readonly buffer ImageLoss { vec4 image_loss[]; };
+layout(std430, binding = 5) readonly buffer GradImage { float grad_image[]; };
+layout(std430, binding = 6) writeonly buffer EntryGrad { vec2 entry_grad[]; };
+layout(std430, binding = 7) buffer Status { uint status[]; };
+#include "list_triangle.glsl"
 #include "labels.glsl"
 
 void main() {
@@ -52,10 +52,7 @@ void main() {
   uint end = min(list_begin + pc.seg_end, list_end);
   vec2 p = vec2(t.pixel) + 0.5;
   for (uint i = begin; i < end; ++i) {
-    uint e = tile_list[i];
-    uint face = entry_face[e];
-    Triangle tri = unpack_triangle(face_data[3u * face], face_data[3u * face + 1u],
-                                   face_data[3u * face + 2u]);
+    Triangle tri = load_list_triangle(i);
     uint edge;
     float s;
     vec2 diff;
@@ -73,9 +70,9 @@ void main() {
     gb = subgroupAdd(gb);
     gc = subgroupAdd(gc);
     if (subgroupElect()) {
-      entry_grad[3u * e + 0u] = ga;
-      entry_grad[3u * e + 1u] = gb;
-      entry_grad[3u * e + 2u] = gc;
+      entry_grad[3u * i + 0u] = ga;
+      entry_grad[3u * i + 1u] = gb;
+      entry_grad[3u * i + 2u] = gc;
     }
   }
 }

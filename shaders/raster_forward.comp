@@ -3,15 +3,16 @@
 // Soft silhouette, one tile per subgroup: each pixel multiplies 1 - p_f over the faces of its
 // tile's list (entries [seg_begin, seg_end) in this pass), p_f = sigmoid(-d_f / sigma).
 // `transmit` holds the running product 1 - S across passes.
+#extension GL_KHR_shader_subgroup_vote : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "raster_params.glsl"
 #include "triangle.glsl"
 #include "tiles.glsl"
 #include "tile_pixel.glsl"
-layout(std430, binding = 0) readonly buffer FaceData { vec4 face_data[]; };
-layout(std430, binding = 1) readonly buffer TileOffset { uint tile_offset[]; };
-layout(std430, binding = 2) readonly buffer TileList { uint tile_list[]; };
-layout(std430, binding = 3) readonly buffer EntryFace { uint entry_face[]; };
-layout(std430, binding = 4) buffer Transmit { float transmit[]; };
+layout(std430, binding = 0) readonly buffer TileOffset { uint tile_offset[]; };
+layout(std430, binding = 1) readonly buffer TileList { float tile_words[]; };
+layout(std430, binding = 2) buffer Transmit { float transmit[]; };
+#include "list_triangle.glsl"
 
 void main() {
   TilePixel t = tile_pixel();
@@ -23,10 +24,8 @@ void main() {
   float prod = pc.seg_begin == 0u || !t.in_image ? 1.0 : transmit[t.index];
   vec2 p = vec2(t.pixel) + 0.5;
   for (uint i = begin; i < end; ++i) {
-    if (prod < SATURATED) break;
-    uint face = entry_face[tile_list[i]];
-    Triangle tri = unpack_triangle(face_data[3u * face], face_data[3u * face + 1u],
-                                   face_data[3u * face + 2u]);
+    if (subgroupAll(prod < SATURATED)) break;
+    Triangle tri = load_list_triangle(i);
     uint edge;
     float s;
     vec2 diff;

@@ -32,3 +32,4 @@ bool tile_exists(TilePixel t) { return t.image < pc.n_images; }
 // Below this, 1 - S is treated as 0: S differs from 1 by less than float rounding matters here,
 // and the pixel's gradient, proportional to 1 - S, is negligible.
 const float SATURATED = 1e-7;
+

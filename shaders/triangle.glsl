@@ -1,6 +1,7 @@
-// Screen-space triangle as the passes store it: 3 vec4 per (image, face).
-//   t0 = (Ax, Ay, Bx, By), t1 = (Cx, Cy, orient, valid), t2 = (1/|AB|^2, 1/|BC|^2, 1/|CA|^2, 0)
-// orient = sign of twice the signed area (0 for a degenerate triangle, which has no inside).
+// Screen-space triangle as the passes store it: 2 vec4, t0 = (Ax, Ay, Bx, By), t1 = (Cx, Cy,
+// orient, 0), with orient the sign of twice the signed area (0 for a degenerate triangle, which
+// has no inside). Per (image, face) in face_data, and copied next to every tile-list entry so
+// the raster loops read memory in order.
 struct Triangle {
   vec2 a;
   vec2 b;
@@ -9,13 +10,17 @@ struct Triangle {
   vec3 inv_len2;
 };
 
-Triangle unpack_triangle(vec4 t0, vec4 t1, vec4 t2) {
+float inverse_or_zero(float x) { return x > 0.0 ? 1.0 / x : 0.0; }
+
+Triangle unpack_triangle(vec4 t0, vec4 t1) {
   Triangle tri;
   tri.a = t0.xy;
   tri.b = t0.zw;
   tri.c = t1.xy;
   tri.orient = t1.z;
-  tri.inv_len2 = t2.xyz;
+  vec2 ab = tri.b - tri.a, bc = tri.c - tri.b, ca = tri.a - tri.c;
+  tri.inv_len2 = vec3(inverse_or_zero(dot(ab, ab)), inverse_or_zero(dot(bc, bc)),
+                      inverse_or_zero(dot(ca, ca)));
   return tri;
 }
 

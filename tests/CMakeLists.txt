@@ -15,10 +15,12 @@ add_executable(copvk_tests
   test_dense_mesh.cpp
   test_embedding.cpp
   test_errors.cpp
-  ${COPVK_EXTRA_TEST_SOURCES})
+  test_io.cpp
+  test_io_data.cpp)
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine Catch2::Catch2
-                      ${COPVK_EXTRA_TEST_LIBRARIES})
+find_package(nlohmann_json CONFIG REQUIRED)
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::io Catch2::Catch2
+                      nlohmann_json::nlohmann_json)
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).
 set(test_environment "COPVK_VALIDATION=1")

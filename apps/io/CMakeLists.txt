@@ -1,5 +1,8 @@
 # copvk_io: mesh (OBJ, glTF) and image readers/writers for the command-line tools and tests.
-find_package(OpenImageIO CONFIG REQUIRED)
+# Debian 12's OpenImageIO CMake config names /usr/include/opencv4, which only exists with
+# libopencv-dev installed; its pkg-config file has no such problem.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)  # tiny_gltf.h includes <nlohmann/json.hpp>
 
@@ -16,5 +19,5 @@ target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(copvk_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(copvk_io
   PUBLIC copvk::engine
-  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
 target_compile_options(copvk_io PRIVATE -Wall -Wextra)

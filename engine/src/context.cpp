@@ -12,6 +12,7 @@ namespace {
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 constexpr std::uint32_t kRequiredSubgroupOps = VK_SUBGROUP_FEATURE_BASIC_BIT |
                                                VK_SUBGROUP_FEATURE_VOTE_BIT |
+                                               VK_SUBGROUP_FEATURE_BALLOT_BIT |
                                                VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
 
 std::string type_name(VkPhysicalDeviceType type) {
@@ -93,8 +94,8 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
     info.unusable_reason = "no compute queue";
   } else if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
              (subgroup.supportedOperations & kRequiredSubgroupOps) != kRequiredSubgroupOps) {
-    info.unusable_reason = "compute shaders lack subgroup basic/vote/arithmetic operations";
-  } else if (sizes_ok != 4 && sizes_ok != 8 && sizes_ok != 16 && sizes_ok != 32 &&
+    info.unusable_reason = "compute shaders lack subgroup basic/vote/ballot/arithmetic operations";
+  } else if (sizes_ok != 8 && sizes_ok != 16 && sizes_ok != 32 &&
              sizes_ok != 64 && sizes_ok != 128) {
     info.unusable_reason = "unsupported subgroup size " + std::to_string(sizes_ok);
   } else {

@@ -41,7 +41,6 @@ struct TileShape {
 
 TileShape tile_for_subgroup(std::uint32_t size) {
   switch (size) {
-    case 4: return {2, 2};
     case 8: return {4, 2};
     case 16: return {4, 4};
     case 32: return {8, 4};
@@ -98,11 +97,11 @@ struct SilhouetteRenderer::Impl {
         scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams)),
         scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
         scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
-        raster_forward(c, "raster_forward", 5, sizeof(RasterParams), spec),
+        raster_forward(c, "raster_forward", 3, sizeof(RasterParams), spec),
         loss_partials(c, "mask_loss_partials", 3, sizeof(RasterParams), spec),
         loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec),
-        raster_backward(c, "raster_backward", 10, sizeof(RasterParams), spec),
-        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec),
+        raster_backward(c, "raster_backward", 8, sizeof(RasterParams), spec),
+        face_gradients(c, "face_gradients", 4, sizeof(RasterParams), spec),
         vertex_gradients(c, "vertex_gradients", 8, sizeof(RasterParams), spec),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
@@ -137,7 +136,7 @@ struct SilhouetteRenderer::Impl {
 
   // Largest per-image footprint of any chunk buffer, which bounds the images per chunk.
   std::size_t per_image_bytes() const {
-    return std::max({std::size_t(pixels()) * 4, std::size_t(nf) * 48,
+    return std::max({std::size_t(pixels()) * 4, std::size_t(nf) * 32,
                      std::size_t(nf) * k_split * 24, std::size_t(nv) * 16,
                      std::size_t(n_pieces) * 8, std::size_t(tiles_x) * tiles_y * 8});
   }
@@ -266,7 +265,7 @@ struct SilhouetteRenderer::Impl {
       std::copy(extra, extra + 8, o + 16);
     }
     const Buffer& projected = buffer("projected", std::size_t(n) * nv * 16, MemoryUse::Device);
-    const Buffer& face_data = buffer("face_data", std::size_t(n) * nf * 48, MemoryUse::Device);
+    const Buffer& face_data = buffer("face_data", std::size_t(n) * nf * 32, MemoryUse::Device);
     const Buffer& face_rect = buffer("face_rect", std::size_t(n) * nf * 16, MemoryUse::Device);
     const Buffer& tile_offset = buffer("tile_offset", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
     const Buffer& entry_offset = buffer("entry_offset", (std::size_t(face_slots) + 1) * 4, MemoryUse::Device);
@@ -286,13 +285,13 @@ struct SilhouetteRenderer::Impl {
     const std::uint32_t* totals = results.as<std::uint32_t>();
     const std::size_t entries = totals[0];
     const std::size_t max_list = totals[3];
-    if (entries * 24 > ctx.limits().max_storage_buffer_range) return false;
+    if (entries * 32 > ctx.limits().max_storage_buffer_range) return false;
     stats.list_entries += entries;
     stats.max_tile_list = std::max(stats.max_tile_list, max_list);
 
     const Buffer& tile_cursor = buffer("tile_cursor", std::size_t(tiles) * 4, MemoryUse::Device);
-    const Buffer& entry_face = buffer("entry_face", entries * 4, MemoryUse::Device);
-    const Buffer& tile_list = buffer("tile_list", entries * 4, MemoryUse::Device);
+    const Buffer& entry_position = buffer("entry_position", entries * 4, MemoryUse::Device);
+    const Buffer& tile_list = buffer("tile_list", entries * 32, MemoryUse::Device);
     const Buffer& transmit = buffer("transmit", px * 4, MemoryUse::Device);
     const std::uint32_t tile_groups = div_up(tiles, tiles_per_wg);
     const std::uint32_t passes =
@@ -301,12 +300,12 @@ struct SilhouetteRenderer::Impl {
     stream.begin();
     stream.fill(tile_cursor, 0);
     dispatch_threads(bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset,
-                                &entry_face, &tile_list},
+                                &entry_position, &tile_list},
                      &p, face_slots, kThreads);
     for (std::uint32_t s = 0; s < passes; ++s) {
       p.seg_begin = s * settings.max_list_pass;
       p.seg_end = p.seg_begin + settings.max_list_pass;
-      dispatch_threads(raster_forward, {&face_data, &tile_offset, &tile_list, &entry_face, &transmit},
+      dispatch_threads(raster_forward, {&tile_offset, &tile_list, &transmit},
                        &p, tile_groups, 1);
     }
     const Buffer* silhouettes = nullptr;
@@ -348,11 +347,12 @@ struct SilhouetteRenderer::Impl {
         p.seg_begin = s * settings.max_list_pass;
         p.seg_end = p.seg_begin + settings.max_list_pass;
         dispatch_threads(raster_backward,
-                         {&face_data, &tile_offset, &tile_list, &entry_face, &transmit, &labels,
-                          loss_out, &grad_image, &entry_grad, status},
+                         {&tile_offset, &tile_list, &transmit, &labels, loss_out, &grad_image,
+                          &entry_grad, status},
                          &p, tile_groups, 1);
       }
-      dispatch_threads(face_gradients, {&entry_offset, &entry_grad, &face_grad}, &p, face_slots, kThreads);
+      dispatch_threads(face_gradients, {&entry_offset, &entry_position, &entry_grad, &face_grad}, &p,
+                       face_slots, kThreads);
       p.mode = 0;
       dispatch_threads(vertex_gradients,
                        {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
@@ -423,7 +423,7 @@ void check_mesh(const Context& c, std::span<const float> v, std::span<const std:
     fail_input("render size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                " needs " + mib(image_bytes) + " per image, more than this device's largest "
                "storage buffer (" + mib(limit) + ")");
-  if (std::uint64_t(f.size() / 3) * 48 > limit)
+  if (std::uint64_t(f.size() / 3) * 32 > limit)
     fail_input("mesh has too many faces for one image's buffers on this device");
 }
 

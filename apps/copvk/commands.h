@@ -1,0 +1,9 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace copvk::cli {
+// Each registers one subcommand and its handler on the app.
+void add_devices_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+}  // namespace copvk::cli

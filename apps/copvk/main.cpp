@@ -1,0 +1,30 @@
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.h"
+#include "copvk/engine/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"copvk: object poses along hand interaction timelines, on any Vulkan device"};
+  app.require_subcommand(1);
+  copvk::cli::add_devices_command(app);
+  copvk::cli::add_render_command(app);
+  copvk::cli::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const copvk::Error& e) {
+    std::cerr << "copvk: error: " << e.what() << "\n";
+    switch (e.kind()) {
+      case copvk::ErrorKind::InvalidInput: return 2;
+      case copvk::ErrorKind::Device: return 3;
+      case copvk::ErrorKind::Numerical: return 4;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "copvk: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
