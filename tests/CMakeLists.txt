@@ -39,3 +39,7 @@ add_test(NAME spirv_val
   COMMAND ${CMAKE_COMMAND} -DSPIRV_VAL=${SPIRV_VAL} -DTARGET_ENV=${COPVK_SHADER_TARGET_ENV}
           "-DMODULES=${COPVK_SPIRV_FILES}" -P ${PROJECT_SOURCE_DIR}/cmake/run_spirv_val.cmake)
 set_tests_properties(spirv_val PROPERTIES LABELS engine)
+
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:copvk>
+                          ${PROJECT_SOURCE_DIR}/assets/sample_mug.obj)
+set_tests_properties(cli PROPERTIES LABELS engine ENVIRONMENT "${test_environment}")

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# End-to-end checks of the copvk command line: outputs, exit codes and error messages.
+# Usage: test_cli.sh COPVK_BINARY SAMPLE_MESH
+set -uo pipefail
+copvk=$1
+mesh=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# run EXPECTED_EXIT NEEDLE ARGS...: runs copvk, checks the exit code and that stderr+stdout
+# contain NEEDLE, and that the validation layer said nothing.
+run() {
+  local expected=$1 needle=$2
+  shift 2
+  "$copvk" "$@" >"$dir/out" 2>&1
+  local code=$?
+  [ "$code" -eq "$expected" ] || fail "copvk $* exited $code, expected $expected: $(cat "$dir/out")"
+  grep -q -- "$needle" "$dir/out" || fail "copvk $* output lacks '$needle': $(cat "$dir/out")"
+  if grep -q "validation" "$dir/out"; then fail "validation message from copvk $*"; fi
+}
+pose="1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1"
+run 0 "chosen:" devices
+run 0 "wrote" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/s.png"
+[ -s "$dir/s.png" ] || fail "no PNG written"
+run 0 "wrote" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/s.exr"
+[ -s "$dir/s.exr" ] || fail "no EXR written"
+# A target mask: the silhouette of a shifted pose, thresholded by the PNG writer's rounding.
+run 0 "wrote" render --mesh "$mesh" --K 300,300,34,24 --size 64,48 --pose "$pose" --out "$dir/t.png"
+run 0 "loss" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" \
+  --target "$dir/t.png" --out "$dir/s2.tif" --grad "$dir/g.json"
+grep -q '"grad_vertices_obj"' "$dir/g.json" || fail "gradient JSON lacks grad_vertices_obj"
+grep -q '"loss"' "$dir/g.json" || fail "gradient JSON lacks loss"
+ls "$dir" | grep -q tmp && fail "temporary files left behind: $(ls "$dir")"
+run 2 "expected 16" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose 1,2,3 --out "$dir/x.png"
+run 2 "--K" render --mesh "$mesh" --K 300,abc,32,24 --size 64,48 --pose "$pose" --out "$dir/x.png"
+run 2 "needs --target" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/x.png" --grad "$dir/x.json"
+run 2 ".png, .exr" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/x.bmp"
+run 2 "missing.obj" render --mesh "$dir/missing.obj" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/x.png"
+run 2 "expected the render size" render --mesh "$mesh" --K 300,300,32,24 --size 32,32 --pose "$pose" --target "$dir/t.png" --out "$dir/x.png"
+run 2 "no usable device name contains" devices --device no-such-gpu
+[ -e "$dir/x.png" ] && fail "a failed command wrote its output"
+run 0 '"images_per_s_forward_backward"' bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1
+if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
+exit $((failures > 0))
