@@ -8,7 +8,6 @@ set(COPVK_SHADERS
   scan_blocks
   scan_apply
   raster_forward
-  mask_loss_partials
   mask_loss_reduce
   raster_backward
   face_gradients

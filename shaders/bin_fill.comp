@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Per (image, face, k): puts the face into each touched tile's list (tile-major, at the scanned
-// tile offsets: the triangle itself, so raster loops read in order) and records, face-major at
-// the scanned entry offsets, where each of its entries went (for the gradient gather).
+// tile offsets): the triangle itself, so raster loops read in order, and the entry's face-major
+// index (the scanned per-face offsets), where the backward pass stores its gradient.
 #include "raster_params.glsl"
 #include "triangle.glsl"
 #include "tiles.glsl"
@@ -13,8 +13,7 @@ layout(std430, binding = 1) readonly buffer FaceRect { uvec4 face_rect[]; };
 layout(std430, binding = 2) readonly buffer TileOffset { uint tile_offset[]; };
 layout(std430, binding = 3) buffer TileCursor { uint tile_cursor[]; };
 layout(std430, binding = 4) readonly buffer EntryOffset { uint entry_offset[]; };
-layout(std430, binding = 5) writeonly buffer EntryPosition { uint entry_position[]; };
-layout(std430, binding = 6) writeonly buffer TileList { vec4 tile_list[]; };
+layout(std430, binding = 5) writeonly buffer TileList { vec4 tile_list[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
@@ -30,9 +29,8 @@ void main() {
     uint tile = b * tiles_per_image + ty * pc.tiles_x + tx;
     uint slot = atomicAdd(tile_cursor[tile], 1u);
     uint position = tile_offset[tile] + slot;
-    entry_position[e] = position;
     tile_list[2u * position] = t0;
-    tile_list[2u * position + 1u] = t1;
+    tile_list[2u * position + 1u] = vec4(t1.xyz, uintBitsToFloat(e));
     ++e;
   })
 }

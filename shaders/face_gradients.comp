@@ -4,19 +4,17 @@
 #include "raster_params.glsl"
 layout(local_size_x = 256) in;
 layout(std430, binding = 0) readonly buffer EntryOffset { uint entry_offset[]; };
-layout(std430, binding = 1) readonly buffer EntryPosition { uint entry_position[]; };
-layout(std430, binding = 2) readonly buffer EntryGrad { vec2 entry_grad[]; };
-layout(std430, binding = 3) writeonly buffer FaceGrad { vec2 face_grad[]; };
+layout(std430, binding = 1) readonly buffer EntryGrad { vec2 entry_grad[]; };
+layout(std430, binding = 2) writeonly buffer FaceGrad { vec2 face_grad[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
   if (id >= pc.n_images * pc.n_faces * pc.k_split) return;
   vec2 ga = vec2(0.0), gb = vec2(0.0), gc = vec2(0.0);
   for (uint e = entry_offset[id]; e < entry_offset[id + 1u]; ++e) {
-    uint position = entry_position[e];
-    ga += entry_grad[3u * position];
-    gb += entry_grad[3u * position + 1u];
-    gc += entry_grad[3u * position + 2u];
+    ga += entry_grad[3u * e];
+    gb += entry_grad[3u * e + 1u];
+    gc += entry_grad[3u * e + 2u];
   }
   face_grad[3u * id] = ga;
   face_grad[3u * id + 1u] = gb;

@@ -2,8 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Exact backward of the soft silhouette, one tile per subgroup. For every entry of the tile's
 // list, dL/dd_f = G * (-1/sigma) * p_f * (1 - S) at each pixel is chained to the two vertices
-// of the nearest edge, summed over the tile with subgroupAdd and stored once per list position:
-// no atomics, and the sum does not depend on scheduling. G = dL/dS comes from the mask loss
+// of the nearest edge, summed over the tile with subgroupAdd and stored once per entry: no
+// atomics, and the sum does not depend on scheduling. G = dL/dS comes from the mask loss
 // (labels + per-image scale) or from a given image.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_vote : require
@@ -52,7 +52,8 @@ void main() {
   uint end = min(list_begin + pc.seg_end, list_end);
   vec2 p = vec2(t.pixel) + 0.5;
   for (uint i = begin; i < end; ++i) {
-    Triangle tri = load_list_triangle(i);
+    uint e;
+    Triangle tri = load_list_triangle(i, e);
     uint edge;
     float s;
     vec2 diff;
@@ -70,9 +71,9 @@ void main() {
     gb = subgroupAdd(gb);
     gc = subgroupAdd(gc);
     if (subgroupElect()) {
-      entry_grad[3u * i + 0u] = ga;
-      entry_grad[3u * i + 1u] = gb;
-      entry_grad[3u * i + 2u] = gc;
+      entry_grad[3u * e + 0u] = ga;
+      entry_grad[3u * e + 1u] = gb;
+      entry_grad[3u * e + 2u] = gc;
     }
   }
 }

@@ -2,8 +2,10 @@
 #extension GL_GOOGLE_include_directive : require
 // Soft silhouette, one tile per subgroup: each pixel multiplies 1 - p_f over the faces of its
 // tile's list (entries [seg_begin, seg_end) in this pass), p_f = sigmoid(-d_f / sigma).
-// `transmit` holds the running product 1 - S across passes.
+// `transmit` holds the running product 1 - S across passes. With mode MODE_FORWARD_LOSS, each
+// tile also stores its sums of (keep * S - ref)^2 and ref for the mask loss.
 #extension GL_KHR_shader_subgroup_vote : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
 #include "raster_params.glsl"
 #include "triangle.glsl"
@@ -12,7 +14,10 @@
 layout(std430, binding = 0) readonly buffer TileOffset { uint tile_offset[]; };
 layout(std430, binding = 1) readonly buffer TileList { float tile_words[]; };
 layout(std430, binding = 2) buffer Transmit { float transmit[]; };
+layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
+layout(std430, binding = 4) writeonly buffer TilePartials { vec2 tile_partials[]; };
 #include "list_triangle.glsl"
+#include "labels.glsl"
 
 void main() {
   TilePixel t = tile_pixel();
@@ -25,7 +30,8 @@ void main() {
   vec2 p = vec2(t.pixel) + 0.5;
   for (uint i = begin; i < end; ++i) {
     if (subgroupAll(prod < SATURATED)) break;
-    Triangle tri = load_list_triangle(i);
+    uint entry;
+    Triangle tri = load_list_triangle(i, entry);
     uint edge;
     float s;
     vec2 diff;
@@ -33,4 +39,16 @@ void main() {
     if (d < pc.d_max) prod *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
   }
   if (t.in_image) transmit[t.index] = prod;
+  if (pc.mode != MODE_FORWARD_LOSS) return;
+  // Every pass rewrites the partials; the last pass leaves the final ones.
+  vec2 mine = vec2(0.0);
+  if (t.in_image) {
+    uint label = label_at(t.index);
+    float keep = label == LABEL_IGNORED ? 0.0 : 1.0;
+    float ref = label == LABEL_OBJECT ? 1.0 : 0.0;
+    float r = keep * (1.0 - prod) - ref;
+    mine = vec2(r * r, ref);
+  }
+  vec2 total = subgroupAdd(mine);
+  if (subgroupElect()) tile_partials[t.tile] = total;
 }

@@ -71,7 +71,7 @@ struct SilhouetteRenderer::Impl {
   std::uint32_t n_pieces;
 
   ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
-      raster_forward, loss_partials, loss_reduce, raster_backward, face_gradients,
+      raster_forward, loss_reduce, raster_backward, face_gradients,
       vertex_gradients;
   CommandStream stream;
 
@@ -93,15 +93,14 @@ struct SilhouetteRenderer::Impl {
         project(c, "project_vertices", 3, sizeof(RasterParams), spec),
         face_setup(c, "face_setup", 4, sizeof(RasterParams), spec),
         bin_count(c, "bin_count", 4, sizeof(RasterParams), spec),
-        bin_fill(c, "bin_fill", 7, sizeof(RasterParams), spec),
+        bin_fill(c, "bin_fill", 6, sizeof(RasterParams), spec),
         scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams)),
         scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
         scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
-        raster_forward(c, "raster_forward", 3, sizeof(RasterParams), spec),
-        loss_partials(c, "mask_loss_partials", 3, sizeof(RasterParams), spec),
+        raster_forward(c, "raster_forward", 5, sizeof(RasterParams), spec),
         loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec),
         raster_backward(c, "raster_backward", 8, sizeof(RasterParams), spec),
-        face_gradients(c, "face_gradients", 4, sizeof(RasterParams), spec),
+        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec),
         vertex_gradients(c, "vertex_gradients", 8, sizeof(RasterParams), spec),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
@@ -290,7 +289,6 @@ struct SilhouetteRenderer::Impl {
     stats.max_tile_list = std::max(stats.max_tile_list, max_list);
 
     const Buffer& tile_cursor = buffer("tile_cursor", std::size_t(tiles) * 4, MemoryUse::Device);
-    const Buffer& entry_position = buffer("entry_position", entries * 4, MemoryUse::Device);
     const Buffer& tile_list = buffer("tile_list", entries * 32, MemoryUse::Device);
     const Buffer& transmit = buffer("transmit", px * 4, MemoryUse::Device);
     const std::uint32_t tile_groups = div_up(tiles, tiles_per_wg);
@@ -300,12 +298,21 @@ struct SilhouetteRenderer::Impl {
     stream.begin();
     stream.fill(tile_cursor, 0);
     dispatch_threads(bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset,
-                                &entry_position, &tile_list},
+                                &tile_list},
                      &p, face_slots, kThreads);
+    const Buffer& labels = buffer("labels", div_up(px, 4) * std::size_t(4), MemoryUse::Upload);
+    const Buffer& tile_partials = buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
+    if (job == Job::MaskLoss) {
+      auto* words = labels.as<std::uint32_t>();
+      std::memset(words, 0, div_up(px, 4) * std::size_t(4));
+      const std::uint8_t* src = all_labels.data() + first * pixels();
+      for (std::size_t i = 0; i < px; ++i) words[i >> 2] |= std::uint32_t(src[i]) << (8 * (i & 3));
+    }
+    p.mode = job == Job::MaskLoss ? 1 : 0;
     for (std::uint32_t s = 0; s < passes; ++s) {
       p.seg_begin = s * settings.max_list_pass;
       p.seg_end = p.seg_begin + settings.max_list_pass;
-      dispatch_threads(raster_forward, {&tile_offset, &tile_list, &transmit},
+      dispatch_threads(raster_forward, {&tile_offset, &tile_list, &transmit, &labels, &tile_partials},
                        &p, tile_groups, 1);
     }
     const Buffer* silhouettes = nullptr;
@@ -317,18 +324,10 @@ struct SilhouetteRenderer::Impl {
     const Buffer* grad_out = nullptr;
     const Buffer* status = nullptr;
     if (job != Job::Forward) {
-      const Buffer& labels = buffer("labels", div_up(px, 4) * std::size_t(4), MemoryUse::Upload);
       const Buffer& grad_image =
           buffer("grad_image", job == Job::GradImage ? px * 4 : 4, MemoryUse::Upload);
-      if (job == Job::MaskLoss) {
-        auto* words = labels.as<std::uint32_t>();
-        std::memset(words, 0, div_up(px, 4) * std::size_t(4));
-        const std::uint8_t* src = all_labels.data() + first * pixels();
-        for (std::size_t i = 0; i < px; ++i) words[i >> 2] |= std::uint32_t(src[i]) << (8 * (i & 3));
-      } else {
+      if (job == Job::GradImage)
         std::memcpy(grad_image.mapped(), all_grad.data() + first * pixels(), px * 4);
-      }
-      const Buffer& tile_partials = buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
       loss_out = &buffer("image_loss", std::size_t(n) * 16, MemoryUse::Readback);
       const Buffer& entry_grad = buffer("entry_grad", entries * 24, MemoryUse::Device);
       const Buffer& face_grad = buffer("face_grad", std::size_t(face_slots) * 24, MemoryUse::Device);
@@ -338,7 +337,6 @@ struct SilhouetteRenderer::Impl {
       std::memset(status->mapped(), 0, 16);
       if (job == Job::MaskLoss) {
         p.mode = kind == MaskLossKind::Normalized ? 0 : 1;
-        dispatch_threads(loss_partials, {&transmit, &labels, &tile_partials}, &p, tile_groups, 1);
         dispatch_threads(loss_reduce, {&tile_partials, loss_out}, &p, n, 1);
       }
       stream.fill(entry_grad, 0);
@@ -351,8 +349,8 @@ struct SilhouetteRenderer::Impl {
                           &entry_grad, status},
                          &p, tile_groups, 1);
       }
-      dispatch_threads(face_gradients, {&entry_offset, &entry_position, &entry_grad, &face_grad}, &p,
-                       face_slots, kThreads);
+      dispatch_threads(face_gradients, {&entry_offset, &entry_grad, &face_grad}, &p, face_slots,
+                       kThreads);
       p.mode = 0;
       dispatch_threads(vertex_gradients,
                        {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
