@@ -14,16 +14,16 @@ layout(std430, binding = 3) writeonly buffer EntryCount { uint entry_count[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
-  if (id >= pc.n_images * pc.n_faces * pc.k_split) return;
-  uint face = id / pc.k_split, k = id % pc.k_split;
-  uint b = face / pc.n_faces;
+  if (id >= pc.n_images * N_FACES * K_SPLIT) return;
+  uint face = id / K_SPLIT, k = id % K_SPLIT;
+  uint b = face / N_FACES;
   uvec4 rect = face_rect[face];
   vec4 t0 = face_data[2u * face], t1 = face_data[2u * face + 1u];
   Triangle tri = unpack_triangle(t0, t1);
-  uint tiles_per_image = pc.tiles_x * pc.tiles_y;
+  uint tiles_per_image = TILES_X * TILES_Y;
   uint n = 0u;
   FOR_EACH_TOUCHED_TILE(rect, tri, k, {
-    atomicAdd(tile_count[b * tiles_per_image + ty * pc.tiles_x + tx], 1u);
+    atomicAdd(tile_count[b * tiles_per_image + ty * TILES_X + tx], 1u);
     ++n;
   })
   entry_count[id] = n;

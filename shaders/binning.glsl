@@ -19,7 +19,7 @@ bool tile_touches(Triangle tri, uint tx, uint ty, float r) {
 // Walks the tiles a face touches. Invocation k of the face's k_split invocations takes tile rows
 // first.y + k, first.y + k + k_split, ..., so that no invocation loops for long.
 #define FOR_EACH_TOUCHED_TILE(rect, tri, k, BODY)                                   \
-  for (uint ty = rect.y + k; ty <= rect.w; ty += pc.k_split) {                      \
+  for (uint ty = rect.y + k; ty <= rect.w; ty += K_SPLIT) {                      \
     for (uint tx = rect.x; tx <= rect.z; ++tx) {                                    \
       if (tile_touches(tri, tx, ty, pc.r_max)) { BODY }                             \
     }                                                                               \

@@ -9,7 +9,7 @@ layout(std430, binding = 2) writeonly buffer FaceGrad { vec2 face_grad[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
-  if (id >= pc.n_images * pc.n_faces * pc.k_split) return;
+  if (id >= pc.n_images * N_FACES * K_SPLIT) return;
   vec2 ga = vec2(0.0), gb = vec2(0.0), gc = vec2(0.0);
   for (uint e = entry_offset[id]; e < entry_offset[id + 1u]; ++e) {
     ga += entry_grad[3u * e];

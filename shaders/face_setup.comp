@@ -15,12 +15,12 @@ const uvec4 EMPTY_RECT = uvec4(1u, 1u, 0u, 0u);
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
-  if (id >= pc.n_images * pc.n_faces) return;
-  uint b = id / pc.n_faces;
-  uvec4 f = faces[id % pc.n_faces];
-  vec4 pa = projected[b * pc.n_vertices + f.x];
-  vec4 pb = projected[b * pc.n_vertices + f.y];
-  vec4 pcv = projected[b * pc.n_vertices + f.z];
+  if (id >= pc.n_images * N_FACES) return;
+  uint b = id / N_FACES;
+  uvec4 f = faces[id % N_FACES];
+  vec4 pa = projected[b * N_VERTICES + f.x];
+  vec4 pb = projected[b * N_VERTICES + f.y];
+  vec4 pcv = projected[b * N_VERTICES + f.z];
   if (min(pa.z, min(pb.z, pcv.z)) < pc.near_z) {
     face_data[2u * id + 1u] = vec4(0.0);
     face_rect[id] = EMPTY_RECT;
@@ -34,12 +34,12 @@ void main() {
   // Pixel x has its centre at x + 0.5; keep pixels whose centre is within r_max of the box.
   vec2 lo = min(a, min(bb, c)) - pc.r_max - 0.5;
   vec2 hi = max(a, max(bb, c)) + pc.r_max - 0.5;
-  if (hi.x < 0.0 || hi.y < 0.0 || lo.x > float(pc.width - 1u) || lo.y > float(pc.height - 1u)) {
+  if (hi.x < 0.0 || hi.y < 0.0 || lo.x > float(WIDTH - 1u) || lo.y > float(HEIGHT - 1u)) {
     face_rect[id] = EMPTY_RECT;
     return;
   }
   uvec2 first = uvec2(max(ceil(lo), vec2(0.0)));
-  uvec2 last = uvec2(min(floor(hi), vec2(pc.width - 1u, pc.height - 1u)));
+  uvec2 last = uvec2(min(floor(hi), vec2(WIDTH - 1u, HEIGHT - 1u)));
   if (first.x > last.x || first.y > last.y) {
     face_rect[id] = EMPTY_RECT;
     return;

@@ -12,7 +12,7 @@ void main() {
   uint b = linear_workgroup();
   if (b >= pc.n_images) return;
   uint lid = gl_LocalInvocationID.x;
-  uint tiles_per_image = pc.tiles_x * pc.tiles_y;
+  uint tiles_per_image = TILES_X * TILES_Y;
   vec2 sum = vec2(0.0);
   for (uint i = lid; i < tiles_per_image; i += 256u) sum += tile_partials[b * tiles_per_image + i];
   partial[lid] = sum;

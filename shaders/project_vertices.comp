@@ -10,9 +10,9 @@ layout(std430, binding = 2) writeonly buffer Projected { vec4 projected[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
-  if (id >= pc.n_images * pc.n_vertices) return;
-  uint b = id / pc.n_vertices;
-  vec4 v = vec4(vertices[id % pc.n_vertices].xyz * views[b].scale.x, 1.0);
+  if (id >= pc.n_images * N_VERTICES) return;
+  uint b = id / N_VERTICES;
+  vec4 v = vec4(vertices[id % N_VERTICES].xyz * views[b].scale.x, 1.0);
   vec3 cam = vec3(dot(views[b].rows[0], v), dot(views[b].rows[1], v), dot(views[b].rows[2], v));
   vec4 k = views[b].intrinsics;
   float inv_z = cam.z > 0.0 ? 1.0 / cam.z : 0.0;

@@ -16,14 +16,14 @@ struct TilePixel {
 TilePixel tile_pixel() {
   TilePixel t;
   t.tile = linear_workgroup() * TILES_PER_WG + gl_SubgroupID;
-  uint tiles_per_image = pc.tiles_x * pc.tiles_y;
+  uint tiles_per_image = TILES_X * TILES_Y;
   t.image = t.tile / tiles_per_image;
   uint local_tile = t.tile % tiles_per_image;
   uint lane = gl_SubgroupInvocationID;
-  t.pixel = uvec2((local_tile % pc.tiles_x) * TILE_W + lane % TILE_W,
-                  (local_tile / pc.tiles_x) * TILE_H + lane / TILE_W);
-  t.in_image = t.image < pc.n_images && t.pixel.x < pc.width && t.pixel.y < pc.height;
-  t.index = (t.image * pc.height + t.pixel.y) * pc.width + t.pixel.x;
+  t.pixel = uvec2((local_tile % TILES_X) * TILE_W + lane % TILE_W,
+                  (local_tile / TILES_X) * TILE_H + lane / TILE_W);
+  t.in_image = t.image < pc.n_images && t.pixel.x < WIDTH && t.pixel.y < HEIGHT;
+  t.index = (t.image * HEIGHT + t.pixel.y) * WIDTH + t.pixel.x;
   return t;
 }
 

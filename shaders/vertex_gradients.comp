@@ -20,22 +20,22 @@ layout(std430, binding = 7) writeonly buffer VertexGrad { vec4 vertex_grad[]; };
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
   if (pc.mode == 0u) {
-    if (id >= pc.n_images * pc.n_pieces) return;
-    uint b = id / pc.n_pieces;
-    uvec4 piece = pieces[id % pc.n_pieces];
+    if (id >= pc.n_images * N_PIECES) return;
+    uint b = id / N_PIECES;
+    uvec4 piece = pieces[id % N_PIECES];
     vec2 sum = vec2(0.0);
     for (uint i = piece.x; i < piece.y; ++i) {
       uint face = incidence[i] >> 2u, corner = incidence[i] & 3u;
-      uint first = (b * pc.n_faces + face) * pc.k_split;
-      for (uint k = 0u; k < pc.k_split; ++k) sum += face_grad[3u * (first + k) + corner];
+      uint first = (b * N_FACES + face) * K_SPLIT;
+      for (uint k = 0u; k < K_SPLIT; ++k) sum += face_grad[3u * (first + k) + corner];
     }
     piece_grad[id] = sum;
     return;
   }
-  if (id >= pc.n_images * pc.n_vertices) return;
-  uint b = id / pc.n_vertices, v = id % pc.n_vertices;
+  if (id >= pc.n_images * N_VERTICES) return;
+  uint b = id / N_VERTICES, v = id % N_VERTICES;
   vec2 g = vec2(0.0);
-  for (uint i = vertex_pieces[v]; i < vertex_pieces[v + 1u]; ++i) g += piece_grad[b * pc.n_pieces + i];
+  for (uint i = vertex_pieces[v]; i < vertex_pieces[v + 1u]; ++i) g += piece_grad[b * N_PIECES + i];
   vec3 out_grad = vec3(0.0);
   if (g != vec2(0.0)) {
     vec4 q = projected[id];

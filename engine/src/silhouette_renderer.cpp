@@ -16,11 +16,11 @@ namespace {
 
 // Mirrors shaders/raster_params.glsl.
 struct RasterParams {
-  std::uint32_t n_images, n_vertices, n_faces, width, height, tiles_x, tiles_y, k_split;
+  std::uint32_t n_images;
   float inv_sigma, d_max, r_max, near_z;
-  std::uint32_t seg_begin, seg_end, mode, n_pieces;
+  std::uint32_t seg_begin, seg_end, mode;
 };
-static_assert(sizeof(RasterParams) == 64);
+static_assert(sizeof(RasterParams) == 32);
 
 // Mirrors shaders/scan_params.glsl.
 struct ScanParams {
@@ -65,10 +65,12 @@ struct SilhouetteRenderer::Impl {
   TileShape tile;
   std::uint32_t tiles_per_wg, tiles_x, tiles_y, k_split;
   float d_max;
+  VertexIncidence topology;
+  std::uint32_t n_pieces;
+  std::vector<std::uint32_t> spec;  // mirrors the constant_ids of the shaders
   RenderStats stats;
 
   Buffer vertices, faces, pieces, incidence, vertex_pieces;
-  std::uint32_t n_pieces;
 
   ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
       raster_forward, loss_reduce, raster_backward, face_gradients,
@@ -79,17 +81,21 @@ struct SilhouetteRenderer::Impl {
   std::map<std::string, Buffer> pool;
 
   Impl(const Context& c, std::span<const float> v, std::span<const std::uint32_t> f,
-       const RenderSettings& s, std::vector<std::uint32_t> spec)
+       const RenderSettings& s)
       : ctx(c),
         settings(s),
         nv(static_cast<std::uint32_t>(v.size() / 3)),
         nf(static_cast<std::uint32_t>(f.size() / 3)),
         tile(tile_for_subgroup(c.limits().subgroup_size)),
-        tiles_per_wg(spec[3]),
+        tiles_per_wg(std::max<std::uint32_t>(1, 64 / c.limits().subgroup_size)),
         tiles_x(div_up(s.width, tile.w)),
         tiles_y(div_up(s.height, tile.h)),
         k_split(std::max<std::uint32_t>(1, div_up(std::uint64_t(tiles_x) * tiles_y, kMaxTileRowsWork))),
         d_max(s.sigma_px * std::log((1.0f - kCutoffProbability) / kCutoffProbability)),
+        topology(build_vertex_incidence(f, nv, kMaxIncidencePiece)),
+        n_pieces(static_cast<std::uint32_t>(topology.pieces.size())),
+        spec({c.limits().subgroup_size * tiles_per_wg, tile.w, tile.h, tiles_per_wg, nv, nf, s.width,
+              s.height, tiles_x, tiles_y, k_split, n_pieces}),
         project(c, "project_vertices", 3, sizeof(RasterParams), spec),
         face_setup(c, "face_setup", 4, sizeof(RasterParams), spec),
         bin_count(c, "bin_count", 4, sizeof(RasterParams), spec),
@@ -115,8 +121,7 @@ struct SilhouetteRenderer::Impl {
       std::copy_n(f.data() + 3 * i, 3, out);
       out[3] = 0;
     }
-    VertexIncidence topo = build_vertex_incidence(f, nv, kMaxIncidencePiece);
-    n_pieces = static_cast<std::uint32_t>(topo.pieces.size());
+    const VertexIncidence& topo = topology;
     pieces = Buffer(c, topo.pieces.size() * 16, MemoryUse::Upload);
     std::memcpy(pieces.mapped(), topo.pieces.data(), topo.pieces.size() * 16);
     incidence = Buffer(c, topo.incidence.size() * 4, MemoryUse::Upload);
@@ -143,18 +148,10 @@ struct SilhouetteRenderer::Impl {
   RasterParams params(std::uint32_t n_images) const {
     RasterParams p{};
     p.n_images = n_images;
-    p.n_vertices = nv;
-    p.n_faces = nf;
-    p.width = settings.width;
-    p.height = settings.height;
-    p.tiles_x = tiles_x;
-    p.tiles_y = tiles_y;
-    p.k_split = k_split;
     p.inv_sigma = 1.0f / settings.sigma_px;
     p.d_max = d_max;
     p.r_max = std::sqrt(d_max) + 0.05f;  // margin keeps binning conservative under rounding
     p.near_z = settings.near_z;
-    p.n_pieces = n_pieces;
     return p;
   }
 
@@ -387,13 +384,6 @@ struct SilhouetteRenderer::Impl {
 
 namespace {
 
-std::vector<std::uint32_t> specialization(const Context& c) {
-  const std::uint32_t sub = c.limits().subgroup_size;
-  const TileShape t = tile_for_subgroup(sub);
-  const std::uint32_t tiles_per_wg = std::max<std::uint32_t>(1, 64 / sub);
-  return {sub * tiles_per_wg, t.w, t.h, tiles_per_wg};
-}
-
 void check_mesh(const Context& c, std::span<const float> v, std::span<const std::uint32_t> f,
                 const RenderSettings& s) {
   if (v.size() % 3 != 0) fail_input("mesh vertices must be xyz triples");
@@ -431,7 +421,7 @@ SilhouetteRenderer::SilhouetteRenderer(const Context& context, std::span<const f
                                        std::span<const std::uint32_t> faces,
                                        const RenderSettings& settings) {
   check_mesh(context, vertices, faces, settings);
-  impl_ = std::make_unique<Impl>(context, vertices, faces, settings, specialization(context));
+  impl_ = std::make_unique<Impl>(context, vertices, faces, settings);
 }
 
 SilhouetteRenderer::~SilhouetteRenderer() = default;
