@@ -26,47 +26,57 @@ layout(std430, binding = 7) buffer Status { uint status[]; };
 void main() {
   TilePixel t = tile_pixel();
   if (!tile_exists(t)) return;
-  if (gl_SubgroupSize != TILE_W * TILE_H) {
+  if (gl_SubgroupSize * PIXELS_PER_LANE != TILE_W * TILE_H) {
     if (subgroupElect()) atomicOr(status[0], 1u);  // the host chose tiles for another size
     return;
   }
-  float one_minus_s = t.in_image ? transmit[t.index] : 1.0;
-  float g = 0.0;
-  if (t.in_image) {
+  float coef[MAX_PIXELS_PER_LANE];  // dL/dd_f = coef * p_f at each pixel
+  vec2 p[MAX_PIXELS_PER_LANE];
+  bool any_live = false;
+  for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
+    p[k] = vec2(lane_pixel(t, k)) + 0.5;
+    coef[k] = 0.0;
+    if (!in_image(t, k)) continue;
+    uint index = pixel_index(t, k);
+    float one_minus_s = transmit[index];
+    float g;
     if (pc.mode == MODE_GRAD_FROM_LABELS) {
-      uint label = label_at(t.index);
+      uint label = label_at(index);
       float keep = label == LABEL_IGNORED ? 0.0 : 1.0;
       float ref = label == LABEL_OBJECT ? 1.0 : 0.0;
       g = image_loss[t.image].w * keep * (keep * (1.0 - one_minus_s) - ref);
     } else {
-      g = grad_image[t.index];
+      g = grad_image[index];
     }
+    bool live = g != 0.0 && one_minus_s >= SATURATED;
+    coef[k] = live ? -g * pc.inv_sigma * one_minus_s : 0.0;
+    any_live = any_live || live;
   }
-  bool live = t.in_image && g != 0.0 && one_minus_s >= SATURATED;
-  if (subgroupAll(!live)) return;
-  float coef = live ? -g * pc.inv_sigma * one_minus_s : 0.0;
+  if (subgroupAll(!any_live)) return;
 
   uint list_begin = tile_offset[t.tile];
   uint list_end = tile_offset[t.tile + 1u];
   uint begin = min(list_begin + pc.seg_begin, list_end);
   uint end = min(list_begin + pc.seg_end, list_end);
-  vec2 p = vec2(t.pixel) + 0.5;
   for (uint i = begin; i < end; ++i) {
     uint e;
     Triangle tri = load_list_triangle(i, e);
-    uint edge;
-    float s;
-    vec2 diff;
-    float d = signed_sq_distance(p, tri, edge, s, diff);
-    float dl_dd = 0.0;
-    if (d < pc.d_max) dl_dd = coef / (1.0 + exp(d * pc.inv_sigma));  // coef * p_f
-    // d = +-|diff|^2 with diff = p - (P0 + s (P1 - P0)):
-    // dd/dP0 = -+2 diff (1 - s), dd/dP1 = -+2 diff s.
-    vec2 w = (d < 0.0 ? 2.0 : -2.0) * dl_dd * diff;
-    vec2 g0 = w * (1.0 - s), g1 = w * s;
-    vec2 ga = edge == 0u ? g0 : (edge == 2u ? g1 : vec2(0.0));
-    vec2 gb = edge == 0u ? g1 : (edge == 1u ? g0 : vec2(0.0));
-    vec2 gc = edge == 1u ? g1 : (edge == 2u ? g0 : vec2(0.0));
+    vec2 ga = vec2(0.0), gb = vec2(0.0), gc = vec2(0.0);
+    for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
+      uint edge;
+      float s;
+      vec2 diff;
+      float d = signed_sq_distance(p[k], tri, edge, s, diff);
+      float dl_dd = 0.0;
+      if (d < pc.d_max) dl_dd = coef[k] / (1.0 + exp(d * pc.inv_sigma));  // coef * p_f
+      // d = +-|diff|^2 with diff = p - (P0 + s (P1 - P0)):
+      // dd/dP0 = -+2 diff (1 - s), dd/dP1 = -+2 diff s.
+      vec2 w = (d < 0.0 ? 2.0 : -2.0) * dl_dd * diff;
+      vec2 g0 = w * (1.0 - s), g1 = w * s;
+      ga += edge == 0u ? g0 : (edge == 2u ? g1 : vec2(0.0));
+      gb += edge == 0u ? g1 : (edge == 1u ? g0 : vec2(0.0));
+      gc += edge == 1u ? g1 : (edge == 2u ? g0 : vec2(0.0));
+    }
     ga = subgroupAdd(ga);
     gb = subgroupAdd(gb);
     gc = subgroupAdd(gc);

@@ -26,29 +26,40 @@ void main() {
   uint list_end = tile_offset[t.tile + 1u];
   uint begin = min(list_begin + pc.seg_begin, list_end);
   uint end = min(list_begin + pc.seg_end, list_end);
-  float prod = pc.seg_begin == 0u || !t.in_image ? 1.0 : transmit[t.index];
-  vec2 p = vec2(t.pixel) + 0.5;
+  float prod[MAX_PIXELS_PER_LANE];
+  vec2 p[MAX_PIXELS_PER_LANE];
+  for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
+    prod[k] = pc.seg_begin == 0u || !in_image(t, k) ? 1.0 : transmit[pixel_index(t, k)];
+    p[k] = vec2(lane_pixel(t, k)) + 0.5;
+  }
   for (uint i = begin; i < end; ++i) {
-    if (subgroupAll(prod < SATURATED)) break;
+    bool saturated = true;
+    for (uint k = 0u; k < PIXELS_PER_LANE; ++k) saturated = saturated && prod[k] < SATURATED;
+    if (subgroupAll(saturated)) break;
     uint entry;
     Triangle tri = load_list_triangle(i, entry);
-    uint edge;
-    float s;
-    vec2 diff;
-    float d = signed_sq_distance(p, tri, edge, s, diff);
-    if (d < pc.d_max) prod *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
+    for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
+      uint edge;
+      float s;
+      vec2 diff;
+      float d = signed_sq_distance(p[k], tri, edge, s, diff);
+      if (d < pc.d_max) prod[k] *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
+    }
   }
-  if (t.in_image) transmit[t.index] = prod;
-  if (pc.mode != MODE_FORWARD_LOSS) return;
-  // Every pass rewrites the partials; the last pass leaves the final ones.
   vec2 mine = vec2(0.0);
-  if (t.in_image) {
-    uint label = label_at(t.index);
+  for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
+    if (!in_image(t, k)) continue;
+    uint index = pixel_index(t, k);
+    transmit[index] = prod[k];
+    if (pc.mode != MODE_FORWARD_LOSS) continue;
+    uint label = label_at(index);
     float keep = label == LABEL_IGNORED ? 0.0 : 1.0;
     float ref = label == LABEL_OBJECT ? 1.0 : 0.0;
-    float r = keep * (1.0 - prod) - ref;
-    mine = vec2(r * r, ref);
+    float r = keep * (1.0 - prod[k]) - ref;
+    mine += vec2(r * r, ref);
   }
+  if (pc.mode != MODE_FORWARD_LOSS) return;
+  // Every pass rewrites the partials; the last pass leaves the final ones.
   vec2 total = subgroupAdd(mine);
   if (subgroupElect()) tile_partials[t.tile] = total;
 }

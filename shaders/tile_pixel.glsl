@@ -1,16 +1,18 @@
-// The tile of this subgroup and the pixel of this invocation. A workgroup holds TILES_PER_WG
-// subgroups; each subgroup is one tile of TILE_W x TILE_H = gl_SubgroupSize pixels.
+// The tile of this subgroup and the pixels of this invocation. A workgroup holds TILES_PER_WG
+// subgroups; each subgroup is one tile of TILE_W x TILE_H pixels, and each invocation takes
+// PIXELS_PER_LANE of them, one above the other, so that every list entry a subgroup loads
+// serves TILE_W x TILE_H pixels (lavapipe's subgroups are only 8 wide).
 #extension GL_KHR_shader_subgroup_basic : require
 layout(constant_id = 0) const uint WORKGROUP_SIZE = 64;
 layout(constant_id = 3) const uint TILES_PER_WG = 8;
+layout(constant_id = 12) const uint PIXELS_PER_LANE = 1;
+const uint MAX_PIXELS_PER_LANE = 4;
 layout(local_size_x_id = 0) in;
 
 struct TilePixel {
-  uint tile;   // over all tiles of the chunk
+  uint tile;    // over all tiles of the chunk
   uint image;
-  uvec2 pixel;
-  bool in_image;
-  uint index;  // over all pixels of the chunk (valid when in_image)
+  uvec2 first;  // this invocation's first pixel
 };
 
 TilePixel tile_pixel() {
@@ -20,16 +22,27 @@ TilePixel tile_pixel() {
   t.image = t.tile / tiles_per_image;
   uint local_tile = t.tile % tiles_per_image;
   uint lane = gl_SubgroupInvocationID;
-  t.pixel = uvec2((local_tile % TILES_X) * TILE_W + lane % TILE_W,
+  t.first = uvec2((local_tile % TILES_X) * TILE_W + lane % TILE_W,
                   (local_tile / TILES_X) * TILE_H + lane / TILE_W);
-  t.in_image = t.image < pc.n_images && t.pixel.x < WIDTH && t.pixel.y < HEIGHT;
-  t.index = (t.image * HEIGHT + t.pixel.y) * WIDTH + t.pixel.x;
   return t;
 }
 
 bool tile_exists(TilePixel t) { return t.image < pc.n_images; }
 
+// Pixel k (< PIXELS_PER_LANE) of this invocation.
+uvec2 lane_pixel(TilePixel t, uint k) {
+  return t.first + uvec2(0u, k * (TILE_H / PIXELS_PER_LANE));
+}
+bool in_image(TilePixel t, uint k) {
+  uvec2 q = lane_pixel(t, k);
+  return t.image < pc.n_images && q.x < WIDTH && q.y < HEIGHT;
+}
+// Over all pixels of the chunk; meaningful when in_image.
+uint pixel_index(TilePixel t, uint k) {
+  uvec2 q = lane_pixel(t, k);
+  return (t.image * HEIGHT + q.y) * WIDTH + q.x;
+}
+
 // Below this, 1 - S is treated as 0: S differs from 1 by less than float rounding matters here,
 // and the pixel's gradient, proportional to 1 - S, is negligible.
 const float SATURATED = 1e-7;
-

@@ -71,7 +71,7 @@ void run_bench(const BenchOptions& o) {
       {"backward_ms_per_image", (both - forward) / o.batch},
       {"images_per_s_forward_backward", 1000.0 * o.batch / both},
       {"list_entries_per_image", double(stats.list_entries) / o.batch},
-      {"pairs_per_image", double(stats.list_entries) * context.limits().subgroup_size / o.batch}};
+      {"pairs_per_image", double(stats.list_entries) * stats.tile_pixels / o.batch}};
   if (o.profile) {
     nlohmann::json gpu;
     for (const auto& [name, ms] : stats.gpu_ms) gpu[name] = ms / o.batch;

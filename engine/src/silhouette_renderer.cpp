@@ -35,17 +35,19 @@ constexpr float kCutoffProbability = 1e-4f;  // SPEC.md: outside faces below thi
 
 enum class Job { Forward, MaskLoss, GradImage };
 
+// Each invocation renders px pixels so that a tile has at least 32: a list entry loaded once
+// then serves the whole tile.
 struct TileShape {
-  std::uint32_t w, h;
+  std::uint32_t w, h, px;
 };
 
 TileShape tile_for_subgroup(std::uint32_t size) {
   switch (size) {
-    case 8: return {4, 2};
-    case 16: return {4, 4};
-    case 32: return {8, 4};
-    case 64: return {8, 8};
-    case 128: return {16, 8};
+    case 8: return {8, 4, 4};
+    case 16: return {8, 4, 2};
+    case 32: return {8, 4, 1};
+    case 64: return {8, 8, 1};
+    case 128: return {16, 8, 1};
     default: fail_device("unsupported subgroup size " + std::to_string(size));
   }
 }
@@ -95,7 +97,7 @@ struct SilhouetteRenderer::Impl {
         topology(build_vertex_incidence(f, nv, kMaxIncidencePiece)),
         n_pieces(static_cast<std::uint32_t>(topology.pieces.size())),
         spec({c.limits().subgroup_size * tiles_per_wg, tile.w, tile.h, tiles_per_wg, nv, nf, s.width,
-              s.height, tiles_x, tiles_y, k_split, n_pieces}),
+              s.height, tiles_x, tiles_y, k_split, n_pieces, tile.px}),
         project(c, "project_vertices", 3, sizeof(RasterParams), spec),
         face_setup(c, "face_setup", 4, sizeof(RasterParams), spec),
         bin_count(c, "bin_count", 4, sizeof(RasterParams), spec),
@@ -220,6 +222,7 @@ struct SilhouetteRenderer::Impl {
                  " values; expected B x H x W = " + std::to_string(B * pixels()));
     stats = RenderStats{};
     stats.images = B;
+    stats.tile_pixels = tile.w * tile.h;
     if (want_silhouettes) out.silhouettes.assign(B * pixels(), 0.0f);
     if (job != Job::Forward) {
       out.grad_vertices.assign(B * std::size_t(nv) * 3, 0.0f);

@@ -48,6 +48,7 @@ struct RenderStats {
   std::size_t chunks = 0;
   std::size_t list_entries = 0;  // (face, tile) pairs binned, all images
   std::size_t max_tile_list = 0;
+  std::uint32_t tile_pixels = 0;  // pixels per tile: list entries x tile_pixels = pairs visited
   std::vector<std::pair<std::string, double>> gpu_ms;  // per shader, summed over chunks
 };
 
