@@ -6,7 +6,7 @@
 layout(constant_id = 0) const uint WORKGROUP_SIZE = 64;
 layout(constant_id = 3) const uint TILES_PER_WG = 8;
 layout(constant_id = 12) const uint PIXELS_PER_LANE = 1;
-const uint MAX_PIXELS_PER_LANE = 4;
+const uint MAX_PIXELS_PER_LANE = 8;
 layout(local_size_x_id = 0) in;
 
 struct TilePixel {

@@ -35,16 +35,17 @@ constexpr float kCutoffProbability = 1e-4f;  // SPEC.md: outside faces below thi
 
 enum class Job { Forward, MaskLoss, GradImage };
 
-// Each invocation renders px pixels so that a tile has at least 32: a list entry loaded once
-// then serves the whole tile.
+// Each invocation renders px pixels, one above the other, so that a list entry loaded once
+// serves a whole tile; 8x8 tiles measured fastest on lavapipe's 8-wide subgroups (8x4: 123,
+// 8x8: 142, 8x16: 136 images/s, mug at R = 256).
 struct TileShape {
   std::uint32_t w, h, px;
 };
 
 TileShape tile_for_subgroup(std::uint32_t size) {
   switch (size) {
-    case 8: return {8, 4, 4};
-    case 16: return {8, 4, 2};
+    case 8: return {8, 8, 8};
+    case 16: return {8, 8, 4};
     case 32: return {8, 4, 1};
     case 64: return {8, 8, 1};
     case 128: return {16, 8, 1};
