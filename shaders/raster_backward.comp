@@ -31,10 +31,8 @@ void main() {
     return;
   }
   float coef[MAX_PIXELS_PER_LANE];  // dL/dd_f = coef * p_f at each pixel
-  vec2 p[MAX_PIXELS_PER_LANE];
   bool any_live = false;
   for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
-    p[k] = vec2(lane_pixel(t, k)) + 0.5;
     coef[k] = 0.0;
     if (!in_image(t, k)) continue;
     uint index = pixel_index(t, k);
@@ -66,7 +64,7 @@ void main() {
       uint edge;
       float s;
       vec2 diff;
-      float d = signed_sq_distance(p[k], tri, edge, s, diff);
+      float d = signed_sq_distance(pixel_centre(t, k), tri, edge, s, diff);
       float dl_dd = 0.0;
       if (d < pc.d_max) dl_dd = coef[k] / (1.0 + exp(d * pc.inv_sigma));  // coef * p_f
       // d = +-|diff|^2 with diff = p - (P0 + s (P1 - P0)):

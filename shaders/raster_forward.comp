@@ -27,10 +27,8 @@ void main() {
   uint begin = min(list_begin + pc.seg_begin, list_end);
   uint end = min(list_begin + pc.seg_end, list_end);
   float prod[MAX_PIXELS_PER_LANE];
-  vec2 p[MAX_PIXELS_PER_LANE];
   for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
     prod[k] = pc.seg_begin == 0u || !in_image(t, k) ? 1.0 : transmit[pixel_index(t, k)];
-    p[k] = vec2(lane_pixel(t, k)) + 0.5;
   }
   for (uint i = begin; i < end; ++i) {
     bool saturated = true;
@@ -42,7 +40,7 @@ void main() {
       uint edge;
       float s;
       vec2 diff;
-      float d = signed_sq_distance(p[k], tri, edge, s, diff);
+      float d = signed_sq_distance(pixel_centre(t, k), tri, edge, s, diff);
       if (d < pc.d_max) prod[k] *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
     }
   }

@@ -33,6 +33,9 @@ bool tile_exists(TilePixel t) { return t.image < pc.n_images; }
 uvec2 lane_pixel(TilePixel t, uint k) {
   return t.first + uvec2(0u, k * (TILE_H / PIXELS_PER_LANE));
 }
+// Its centre; computed where used rather than kept in an array, since x86 has only 16 vector
+// registers for the whole loop.
+vec2 pixel_centre(TilePixel t, uint k) { return vec2(lane_pixel(t, k)) + 0.5; }
 bool in_image(TilePixel t, uint k) {
   uvec2 q = lane_pixel(t, k);
   return t.image < pc.n_images && q.x < WIDTH && q.y < HEIGHT;

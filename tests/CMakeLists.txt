@@ -43,3 +43,8 @@ set_tests_properties(spirv_val PROPERTIES LABELS engine)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:copvk>
                           ${PROJECT_SOURCE_DIR}/assets/sample_mug.obj)
 set_tests_properties(cli PROPERTIES LABELS engine ENVIRONMENT "${test_environment}")
+
+add_test(NAME find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -P ${PROJECT_SOURCE_DIR}/cmake/test_package.cmake)
+set_tests_properties(find_package PROPERTIES LABELS engine ENVIRONMENT "${test_environment}")

@@ -9,9 +9,10 @@ using namespace copvk;
 
 // lavapipe silently stops any shader loop after 65,535 iterations. A pile of 70,000 wedges
 // around one shared vertex puts all of them into the list of the tile at the centre, and the
-// centre vertex has 70,000 incident faces: a renderer that walked a whole list or a whole vertex star in one
-// invocation would drop faces and disagree with the reference.
-TEST_CASE("a dense mesh with more than 65,535 faces over one tile renders exactly", "[forward][dense]") {
+// centre vertex has 70,000 incident faces: a renderer that walked a whole list or a whole vertex
+// star in one invocation would drop faces and disagree with the reference.
+TEST_CASE("a dense mesh with more than 65,535 faces over one tile renders exactly",
+          "[forward][dense]") {
   test::Mesh mesh = test::wedge_pile(70000, 0.2f, 5);
   REQUIRE(mesh.faces.size() / 3 > 65535);
   const int W = 20, H = 18;
@@ -21,7 +22,8 @@ TEST_CASE("a dense mesh with more than 65,535 faces over one tile renders exactl
   SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, s);
   View view;
   // Tilted by 40 degrees about x so the disc is an ellipse.
-  view.T_camera_from_object = {1, 0, 0, 0.01f, 0, 0.766f, -0.643f, -0.01f, 0, 0.643f, 0.766f, 1.0f, 0, 0, 0, 1};
+  view.T_camera_from_object = {1, 0,      0,      0.01f, 0, 0.766f, -0.643f, -0.01f,
+                               0, 0.643f, 0.766f, 1.0f,  0, 0,      0,       1};
   view.K = {40, 40, 10, 9};
   std::vector<View> views = {view};
   auto gpu = renderer.render(views);

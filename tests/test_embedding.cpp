@@ -81,8 +81,8 @@ TEST_CASE("copvk runs on a host's own device and leaves it alive", "[embedding]"
       VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+  messenger_info.messageType =
+      VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
   messenger_info.pfnUserCallback = host_messenger;
   const char* layer = "VK_LAYER_KHRONOS_validation";
   const char* extension = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
@@ -134,7 +134,8 @@ TEST_CASE("copvk runs on a host's own device and leaves it alive", "[embedding]"
   real_get_device_proc = load<PFN_vkGetDeviceProcAddr>(instance, "vkGetDeviceProcAddr");
   real_destroy_device =
       reinterpret_cast<PFN_vkDestroyDevice>(real_get_device_proc(device, "vkDestroyDevice"));
-  auto get_queue = reinterpret_cast<PFN_vkGetDeviceQueue>(real_get_device_proc(device, "vkGetDeviceQueue"));
+  auto get_queue =
+      reinterpret_cast<PFN_vkGetDeviceQueue>(real_get_device_proc(device, "vkGetDeviceQueue"));
   VkQueue queue = VK_NULL_HANDLE;
   get_queue(device, family, 0, &queue);
 
@@ -161,7 +162,8 @@ TEST_CASE("copvk runs on a host's own device and leaves it alive", "[embedding]"
   CHECK(forbidden_calls == 0);
 
   // The device is still the host's and still works: it can wait on it and then destroy it.
-  auto wait_idle = reinterpret_cast<PFN_vkDeviceWaitIdle>(real_get_device_proc(device, "vkDeviceWaitIdle"));
+  auto wait_idle =
+      reinterpret_cast<PFN_vkDeviceWaitIdle>(real_get_device_proc(device, "vkDeviceWaitIdle"));
   CHECK(wait_idle(device) == VK_SUCCESS);
   real_destroy_device(device, nullptr);
   destroy_messenger(instance, messenger, nullptr);

@@ -85,7 +85,8 @@ TEST_CASE("device requests that match nothing are errors naming the devices", "[
   CHECK(choose_device(devices, "llvm") == 0);
   CHECK(choose_device(devices, "h100") == 1);
   CHECK_THROWS_WITH(choose_device(devices, "7"), Contains("out of range") && Contains("llvmpipe"));
-  CHECK_THROWS_WITH(choose_device(devices, "radeon"), Contains("radeon") && Contains("NVIDIA H100"));
+  CHECK_THROWS_WITH(choose_device(devices, "radeon"),
+                    Contains("radeon") && Contains("NVIDIA H100"));
   devices[1].usable = false;
   devices[1].unusable_reason = "no compute queue";
   CHECK(choose_device(devices, "") == 0);

@@ -35,7 +35,8 @@ struct Case {
 }  // namespace
 
 TEST_CASE("mask-loss gradients match the reference", "[backward]") {
-  const Case cases[] = {{test::icosphere(2), 40, 36, 38.0f}, {test::two_boxes(), 37, 41, 40.0f},
+  const Case cases[] = {{test::icosphere(2), 40, 36, 38.0f},
+                        {test::two_boxes(), 37, 41, 40.0f},
                         {test::triangle_soup(50, 9), 40, 40, 36.0f}};
   std::uint32_t seed = 10;
   for (const Case& c : cases) {
@@ -56,7 +57,8 @@ TEST_CASE("mask-loss gradients match the reference", "[backward]") {
             c.mesh, test::random_view(rng, 3.0f, c.focal, c.width, c.height), c.width, c.height));
         // Mix the object's own silhouette with a shifted one so the loss is neither 0 nor clamped.
         auto own = reference::silhouette(scenes.back()).silhouette;
-        for (std::size_t i = 0; i < own.size(); ++i) own[i] = std::max(own[i], target.silhouette[i]) ;
+        for (std::size_t i = 0; i < own.size(); ++i)
+          own[i] = std::max(own[i], target.silhouette[i]);
         auto l = test::labels_from(own, c.width, c.height, rng);
         labels.insert(labels.end(), l.begin(), l.end());
       }
@@ -151,7 +153,8 @@ TEST_CASE("reference and GPU gradients agree with central finite differences", "
     INFO("coordinate " << i << " fd " << fd << " analytic " << analytic.grad_camera[i] << " gpu "
                        << gpu.grad_vertices[i]);
     CHECK(std::abs(analytic.grad_camera[i] - fd) <= 1e-3 * scale);
-    CHECK(std::abs(gpu.grad_vertices[i] - fd) <= 2e-3 * std::max(scale, 1e-2 * max_abs(analytic.grad_camera)));
+    CHECK(std::abs(gpu.grad_vertices[i] - fd) <=
+          2e-3 * std::max(scale, 1e-2 * max_abs(analytic.grad_camera)));
     ++compared;
   }
   INFO(compared << " coordinates compared, " << at_kinks << " at kinks");

@@ -25,12 +25,13 @@ void check_forward(const test::Mesh& mesh, int width, int height, float focal, i
   SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, settings);
   std::mt19937 rng(seed);
   std::vector<View> batch;
-  for (int i = 0; i < views; ++i) batch.push_back(test::random_view(rng, 3.0f, focal, width, height));
+  for (int i = 0; i < views; ++i)
+    batch.push_back(test::random_view(rng, 3.0f, focal, width, height));
   const std::vector<float> gpu = renderer.render(batch);
   REQUIRE(gpu.size() == std::size_t(views) * width * height);
   for (int b = 0; b < views; ++b) {
-    auto ref = reference::silhouette(test::reference_scene(mesh, batch[b], width, height,
-                                                           settings.sigma_px));
+    auto ref = reference::silhouette(
+        test::reference_scene(mesh, batch[b], width, height, settings.sigma_px));
     double covered = 0;
     for (double s : ref.silhouette) covered += s;
     INFO("view " << b << " covers " << covered << " px");
@@ -53,7 +54,7 @@ TEST_CASE("forward matches the reference on concave boxes and a triangle soup", 
 TEST_CASE("forward matches the reference with another blur and split list passes", "[forward]") {
   RenderSettings s;
   s.sigma_px = 4.0f;
-  s.max_list_pass = 3;  // many passes per tile: the pass boundaries must not change results
+  s.max_list_pass = 3;     // many passes per tile: the pass boundaries must not change results
   s.max_chunk_images = 2;  // several submissions per batch
   check_forward(test::icosphere(1), 36, 36, 35.0f, 5, 4, s);
 }
@@ -75,4 +76,28 @@ TEST_CASE("faces behind the near plane are skipped and empty views are blank", "
   double total = 0;
   for (float v : sil) total += v;
   CHECK(total == 0.0);
+}
+
+TEST_CASE("a batch of 512 views splits into chunks and matches single-view renders", "[forward]") {
+  test::Mesh mesh = test::icosphere(1);
+  RenderSettings s;
+  s.width = 24;
+  s.height = 20;
+  s.max_chunk_images = 100;  // 512 views in 6 submissions, the last one short
+  SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, s);
+  std::mt19937 rng(8);
+  std::vector<View> views;
+  for (int i = 0; i < 512; ++i) views.push_back(test::random_view(rng, 3.0f, 22.0f, 24, 20));
+  auto batch = renderer.render(views);
+  CHECK(renderer.stats().chunks == 6);
+  REQUIRE(batch.size() == 512u * 24 * 20);
+  for (int b : {0, 99, 100, 255, 511}) {
+    auto single = renderer.render(std::vector<View>{views[b]});
+    for (int i = 0; i < 24 * 20; ++i) REQUIRE(batch[std::size_t(b) * 24 * 20 + i] == single[i]);
+  }
+  auto ref = reference::silhouette(test::reference_scene(mesh, views[511], 24, 20));
+  double worst = 0;
+  for (int i = 0; i < 24 * 20; ++i)
+    worst = std::max(worst, std::abs(double(batch[511u * 24 * 20 + i]) - ref.silhouette[i]));
+  CHECK(worst <= 1e-4);
 }

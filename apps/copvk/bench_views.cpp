@@ -24,9 +24,9 @@ std::vector<View> crop_views(const std::vector<float>& vertices, std::uint32_t s
     float q[4] = {n(rng), n(rng), n(rng), n(rng)};
     const float len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     const float w = q[0] / len, x = q[1] / len, y = q[2] / len, z = q[3] / len;
-    const float R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-                        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-                        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)};
+    const float R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
+                        2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                        2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
     for (int r = 0; r < 3; ++r) {
       float t = r == 2 ? distance : 0.0f;
       for (int c = 0; c < 3; ++c) {

@@ -28,7 +28,8 @@ double median_ms(int repeat, F&& f) {
   for (int i = 0; i < repeat; ++i) {
     auto t0 = std::chrono::steady_clock::now();
     f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
   return ms[ms.size() / 2];
@@ -55,9 +56,8 @@ void run_bench(const BenchOptions& o) {
   }
   renderer.mask_loss(views, labels, MaskLossKind::Normalized);  // warm-up
   const double forward = median_ms(o.repeat, [&] { renderer.render(views); });
-  const double both = median_ms(o.repeat, [&] {
-    renderer.mask_loss(views, labels, MaskLossKind::Normalized);
-  });
+  const double both =
+      median_ms(o.repeat, [&] { renderer.mask_loss(views, labels, MaskLossKind::Normalized); });
   const RenderStats& stats = renderer.stats();
   nlohmann::json line = {
       {"bench", "render"},

@@ -47,7 +47,8 @@ void run_render(const RenderOptions& o) {
   const auto k = parse_numbers(o.intrinsics, 4, "--K");
   const auto size = parse_numbers(o.size, 2, "--size");
   const auto pose = parse_numbers(o.pose, 16, "--pose");
-  if (size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
+  if (size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) ||
+      size[1] != std::floor(size[1]))
     fail_input("--size: expected two positive whole numbers W,H");
 
   std::vector<std::string> warnings;
@@ -83,7 +84,8 @@ void run_render(const RenderOptions& o) {
         const float* g = result.grad_vertices.data() + 3 * v;
         std::array<double, 3> out{};
         for (int c = 0; c < 3; ++c)
-          out[c] = view.scale * (double(T[c]) * g[0] + double(T[4 + c]) * g[1] + double(T[8 + c]) * g[2]);
+          out[c] = view.scale *
+                   (double(T[c]) * g[0] + double(T[4 + c]) * g[1] + double(T[8 + c]) * g[2]);
         grads.push_back(out);
       }
       nlohmann::json doc = {{"loss", result.loss[0]}, {"grad_vertices_obj", grads}};

@@ -18,9 +18,12 @@ int main(int argc, char** argv) {
   } catch (const copvk::Error& e) {
     std::cerr << "copvk: error: " << e.what() << "\n";
     switch (e.kind()) {
-      case copvk::ErrorKind::InvalidInput: return 2;
-      case copvk::ErrorKind::Device: return 3;
-      case copvk::ErrorKind::Numerical: return 4;
+      case copvk::ErrorKind::InvalidInput:
+        return 2;
+      case copvk::ErrorKind::Device:
+        return 3;
+      case copvk::ErrorKind::Numerical:
+        return 4;
     }
   } catch (const std::exception& e) {
     std::cerr << "copvk: error: " << e.what() << "\n";

@@ -10,18 +10,22 @@ namespace copvk {
 namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
-constexpr std::uint32_t kRequiredSubgroupOps = VK_SUBGROUP_FEATURE_BASIC_BIT |
-                                               VK_SUBGROUP_FEATURE_VOTE_BIT |
-                                               VK_SUBGROUP_FEATURE_BALLOT_BIT |
-                                               VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+constexpr std::uint32_t kRequiredSubgroupOps =
+    VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT |
+    VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
 
 std::string type_name(VkPhysicalDeviceType type) {
   switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete";
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "cpu";
-    default: return "other";
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+      return "discrete";
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+      return "integrated";
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+      return "virtual";
+    case VK_PHYSICAL_DEVICE_TYPE_CPU:
+      return "cpu";
+    default:
+      return "other";
   }
 }
 
@@ -69,9 +73,8 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
     limits.max_workgroup_count[i] = props.properties.limits.maxComputeWorkGroupCount[i];
   limits.max_workgroup_invocations = props.properties.limits.maxComputeWorkGroupInvocations;
   limits.subgroup_size = subgroup.subgroupSize;
-  facts.variable_subgroup_size =
-      basic.apiVersion >= VK_API_VERSION_1_3 &&
-      size_control.minSubgroupSize != size_control.maxSubgroupSize;
+  facts.variable_subgroup_size = basic.apiVersion >= VK_API_VERSION_1_3 &&
+                                 size_control.minSubgroupSize != size_control.maxSubgroupSize;
 
   std::uint32_t family_count = 0;
   vk.vkGetPhysicalDeviceQueueFamilyProperties(pd, &family_count, nullptr);
@@ -95,8 +98,8 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
   } else if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
              (subgroup.supportedOperations & kRequiredSubgroupOps) != kRequiredSubgroupOps) {
     info.unusable_reason = "compute shaders lack subgroup basic/vote/ballot/arithmetic operations";
-  } else if (sizes_ok != 8 && sizes_ok != 16 && sizes_ok != 32 &&
-             sizes_ok != 64 && sizes_ok != 128) {
+  } else if (sizes_ok != 8 && sizes_ok != 16 && sizes_ok != 32 && sizes_ok != 64 &&
+             sizes_ok != 128) {
     info.unusable_reason = "unsupported subgroup size " + std::to_string(sizes_ok);
   } else {
     info.usable = true;
@@ -133,7 +136,8 @@ VkInstance make_instance(const GlobalFunctions& g, bool validation,
     std::vector<VkLayerProperties> available(count);
     g.vkEnumerateInstanceLayerProperties(&count, available.data());
     bool found = false;
-    for (const auto& layer : available) found |= std::strcmp(layer.layerName, kValidationLayer) == 0;
+    for (const auto& layer : available)
+      found |= std::strcmp(layer.layerName, kValidationLayer) == 0;
     if (!found)
       fail_device(std::string("validation was requested but ") + kValidationLayer +
                   " is not installed (Debian: apt-get install vulkan-validationlayers)");
@@ -162,7 +166,8 @@ std::vector<DeviceInfo> enumerate_devices() {
   try {
     vk = load_instance_functions(g.vkGetInstanceProcAddr, instance);
     auto devices = physical_devices(vk, instance);
-    for (std::uint32_t i = 0; i < devices.size(); ++i) result.push_back(inspect(vk, devices[i], i).info);
+    for (std::uint32_t i = 0; i < devices.size(); ++i)
+      result.push_back(inspect(vk, devices[i], i).info);
   } catch (...) {
     if (vk.vkDestroyInstance) vk.vkDestroyInstance(instance, nullptr);
     throw;
@@ -227,8 +232,9 @@ void Context::create_instance(bool validation) {
   if (validation) {
     if (!instance_fns_.vkCreateDebugUtilsMessengerEXT)
       fail_device("validation layer loaded but vkCreateDebugUtilsMessengerEXT is missing");
-    check_vk(instance_fns_.vkCreateDebugUtilsMessengerEXT(instance_, &messenger, nullptr, &messenger_),
-             "vkCreateDebugUtilsMessengerEXT");
+    check_vk(
+        instance_fns_.vkCreateDebugUtilsMessengerEXT(instance_, &messenger, nullptr, &messenger_),
+        "vkCreateDebugUtilsMessengerEXT");
   }
 }
 
@@ -275,7 +281,8 @@ void Context::adopt_device() {
   if (index == devices.size())
     fail_input("BorrowedVulkan.physical_device is not a device of BorrowedVulkan.instance");
   PhysicalDeviceFacts facts = inspect(instance_fns_, physical_, index);
-  if (!facts.info.usable) fail_device("borrowed device cannot run copvk: " + facts.info.unusable_reason);
+  if (!facts.info.usable)
+    fail_device("borrowed device cannot run copvk: " + facts.info.unusable_reason);
   info_ = facts.info;
   limits_ = facts.limits;
   device_fns_ = load_device_functions(instance_fns_.vkGetDeviceProcAddr, device_);
@@ -307,7 +314,8 @@ void Context::release() {
   if (messenger_ && instance_fns_.vkDestroyDebugUtilsMessengerEXT)
     instance_fns_.vkDestroyDebugUtilsMessengerEXT(instance_, messenger_, nullptr);
   messenger_ = VK_NULL_HANDLE;
-  if (instance_ && instance_fns_.vkDestroyInstance) instance_fns_.vkDestroyInstance(instance_, nullptr);
+  if (instance_ && instance_fns_.vkDestroyInstance)
+    instance_fns_.vkDestroyInstance(instance_, nullptr);
   instance_ = VK_NULL_HANDLE;
 }
 
@@ -331,7 +339,8 @@ void Context::submit_and_wait(VkCommandBuffer commands) const {
   submit.pCommandBuffers = &commands;
   check_vk(device_fns_.vkResetFences(device_, 1, &fence_), "vkResetFences");
   check_vk(device_fns_.vkQueueSubmit(queue_, 1, &submit, fence_), "vkQueueSubmit");
-  check_vk(device_fns_.vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  check_vk(device_fns_.vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX),
+           "vkWaitForFences");
 }
 
 std::vector<std::string> Context::validation_messages() const {

@@ -44,12 +44,18 @@ struct TileShape {
 
 TileShape tile_for_subgroup(std::uint32_t size) {
   switch (size) {
-    case 8: return {8, 8, 8};
-    case 16: return {8, 8, 4};
-    case 32: return {8, 4, 1};
-    case 64: return {8, 8, 1};
-    case 128: return {16, 8, 1};
-    default: fail_device("unsupported subgroup size " + std::to_string(size));
+    case 8:
+      return {8, 8, 8};
+    case 16:
+      return {8, 8, 4};
+    case 32:
+      return {8, 4, 1};
+    case 64:
+      return {8, 8, 1};
+    case 128:
+      return {16, 8, 1};
+    default:
+      fail_device("unsupported subgroup size " + std::to_string(size));
   }
 }
 
@@ -57,7 +63,9 @@ std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
   return static_cast<std::uint32_t>((a + b - 1) / b);
 }
 
-std::string mib(std::uint64_t bytes) { return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB"; }
+std::string mib(std::uint64_t bytes) {
+  return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB";
+}
 
 }  // namespace
 
@@ -76,8 +84,7 @@ struct SilhouetteRenderer::Impl {
   Buffer vertices, faces, pieces, incidence, vertex_pieces;
 
   ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
-      raster_forward, loss_reduce, raster_backward, face_gradients,
-      vertex_gradients;
+      raster_forward, loss_reduce, raster_backward, face_gradients, vertex_gradients;
   CommandStream stream;
 
   // Per-chunk buffers, grown on demand and kept.
@@ -93,12 +100,13 @@ struct SilhouetteRenderer::Impl {
         tiles_per_wg(std::max<std::uint32_t>(1, 64 / c.limits().subgroup_size)),
         tiles_x(div_up(s.width, tile.w)),
         tiles_y(div_up(s.height, tile.h)),
-        k_split(std::max<std::uint32_t>(1, div_up(std::uint64_t(tiles_x) * tiles_y, kMaxTileRowsWork))),
+        k_split(
+            std::max<std::uint32_t>(1, div_up(std::uint64_t(tiles_x) * tiles_y, kMaxTileRowsWork))),
         d_max(s.sigma_px * std::log((1.0f - kCutoffProbability) / kCutoffProbability)),
         topology(build_vertex_incidence(f, nv, kMaxIncidencePiece)),
         n_pieces(static_cast<std::uint32_t>(topology.pieces.size())),
-        spec({c.limits().subgroup_size * tiles_per_wg, tile.w, tile.h, tiles_per_wg, nv, nf, s.width,
-              s.height, tiles_x, tiles_y, k_split, n_pieces, tile.px}),
+        spec({c.limits().subgroup_size * tiles_per_wg, tile.w, tile.h, tiles_per_wg, nv, nf,
+              s.width, s.height, tiles_x, tiles_y, k_split, n_pieces, tile.px}),
         project(c, "project_vertices", 3, sizeof(RasterParams), spec),
         face_setup(c, "face_setup", 4, sizeof(RasterParams), spec),
         bin_count(c, "bin_count", 4, sizeof(RasterParams), spec),
@@ -170,19 +178,25 @@ struct SilhouetteRenderer::Impl {
   void scan(const Buffer& data, std::uint32_t n, std::uint32_t result_index, const Buffer& results,
             const std::string& tag) {
     ScanParams sp{n, div_up(n, kScanBlock), result_index};
-    const Buffer& sums = buffer(tag + ".block_sums", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
-    const Buffer& maxima = buffer(tag + ".block_max", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
-    dispatch_threads(scan_reduce, {&data, &sums, &maxima}, &sp, std::uint64_t(sp.n_blocks) * kThreads, kThreads);
+    const Buffer& sums =
+        buffer(tag + ".block_sums", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
+    const Buffer& maxima =
+        buffer(tag + ".block_max", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
+    dispatch_threads(scan_reduce, {&data, &sums, &maxima}, &sp,
+                     std::uint64_t(sp.n_blocks) * kThreads, kThreads);
     stream.dispatch(scan_blocks, {&sums, &maxima, &data, &results}, &sp, 1);
-    dispatch_threads(scan_apply, {&data, &sums}, &sp, std::uint64_t(sp.n_blocks) * kThreads, kThreads);
+    dispatch_threads(scan_apply, {&data, &sums}, &sp, std::uint64_t(sp.n_blocks) * kThreads,
+                     kThreads);
   }
 
   void add_timings() {
     for (const auto& [name, ms] : stream.timings()) {
       auto it = std::find_if(stats.gpu_ms.begin(), stats.gpu_ms.end(),
                              [&](const auto& e) { return e.first == name; });
-      if (it == stats.gpu_ms.end()) stats.gpu_ms.emplace_back(name, ms);
-      else it->second += ms;
+      if (it == stats.gpu_ms.end())
+        stats.gpu_ms.emplace_back(name, ms);
+      else
+        it->second += ms;
     }
   }
 
@@ -211,8 +225,8 @@ struct SilhouetteRenderer::Impl {
     const std::size_t B = views.size();
     if (job == Job::MaskLoss) {
       if (labels.size() != B * pixels())
-        fail_input("labels hold " + std::to_string(labels.size()) + " values; expected B x H x W = " +
-                   std::to_string(B * pixels()));
+        fail_input("labels hold " + std::to_string(labels.size()) +
+                   " values; expected B x H x W = " + std::to_string(B * pixels()));
       for (std::size_t i = 0; i < labels.size(); ++i)
         if (labels[i] > 2)
           fail_input("label " + std::to_string(int(labels[i])) + " at pixel " + std::to_string(i) +
@@ -234,15 +248,17 @@ struct SilhouetteRenderer::Impl {
         {B, settings.max_chunk_images, std::max<std::size_t>(1, limit / per_image_bytes())});
     for (std::size_t first = 0; first < B;) {
       std::size_t n = std::min(chunk, B - first);
-      if (run_chunk(job, views.subspan(first, n), labels, grad_image, kind, want_silhouettes,
-                    first, out)) {
+      if (run_chunk(job, views.subspan(first, n), labels, grad_image, kind, want_silhouettes, first,
+                    out)) {
         first += n;
         ++stats.chunks;
       } else if (n > 1) {
         chunk = n / 2;
       } else {
-        fail_device("view " + std::to_string(first) + " bins more (face, tile) pairs than fit the "
-                    "device's " + mib(limit) + " storage buffers; lower the render size");
+        fail_device("view " + std::to_string(first) +
+                    " bins more (face, tile) pairs than fit the "
+                    "device's " +
+                    mib(limit) + " storage buffers; lower the render size");
       }
     }
   }
@@ -267,13 +283,16 @@ struct SilhouetteRenderer::Impl {
     const Buffer& projected = buffer("projected", std::size_t(n) * nv * 16, MemoryUse::Device);
     const Buffer& face_data = buffer("face_data", std::size_t(n) * nf * 32, MemoryUse::Device);
     const Buffer& face_rect = buffer("face_rect", std::size_t(n) * nf * 16, MemoryUse::Device);
-    const Buffer& tile_offset = buffer("tile_offset", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
-    const Buffer& entry_offset = buffer("entry_offset", (std::size_t(face_slots) + 1) * 4, MemoryUse::Device);
+    const Buffer& tile_offset =
+        buffer("tile_offset", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
+    const Buffer& entry_offset =
+        buffer("entry_offset", (std::size_t(face_slots) + 1) * 4, MemoryUse::Device);
     const Buffer& results = buffer("results", 16, MemoryUse::Readback);
 
     stream.begin();
     stream.fill(tile_offset, 0);
-    dispatch_threads(project, {&vertices, &view_buf, &projected}, &p, std::uint64_t(n) * nv, kThreads);
+    dispatch_threads(project, {&vertices, &view_buf, &projected}, &p, std::uint64_t(n) * nv,
+                     kThreads);
     dispatch_threads(face_setup, {&faces, &projected, &face_data, &face_rect}, &p,
                      std::uint64_t(n) * nf, kThreads);
     dispatch_threads(bin_count, {&face_data, &face_rect, &tile_offset, &entry_offset}, &p,
@@ -298,11 +317,12 @@ struct SilhouetteRenderer::Impl {
 
     stream.begin();
     stream.fill(tile_cursor, 0);
-    dispatch_threads(bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset,
-                                &tile_list},
-                     &p, face_slots, kThreads);
+    dispatch_threads(
+        bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_list},
+        &p, face_slots, kThreads);
     const Buffer& labels = buffer("labels", div_up(px, 4) * std::size_t(4), MemoryUse::Upload);
-    const Buffer& tile_partials = buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
+    const Buffer& tile_partials =
+        buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
     if (job == Job::MaskLoss) {
       auto* words = labels.as<std::uint32_t>();
       std::memset(words, 0, div_up(px, 4) * std::size_t(4));
@@ -313,8 +333,9 @@ struct SilhouetteRenderer::Impl {
     for (std::uint32_t s = 0; s < passes; ++s) {
       p.seg_begin = s * settings.max_list_pass;
       p.seg_end = p.seg_begin + settings.max_list_pass;
-      dispatch_threads(raster_forward, {&tile_offset, &tile_list, &transmit, &labels, &tile_partials},
-                       &p, tile_groups, 1);
+      dispatch_threads(raster_forward,
+                       {&tile_offset, &tile_list, &transmit, &labels, &tile_partials}, &p,
+                       tile_groups, 1);
     }
     const Buffer* silhouettes = nullptr;
     if (want_silhouettes) {
@@ -331,8 +352,10 @@ struct SilhouetteRenderer::Impl {
         std::memcpy(grad_image.mapped(), all_grad.data() + first * pixels(), px * 4);
       loss_out = &buffer("image_loss", std::size_t(n) * 16, MemoryUse::Readback);
       const Buffer& entry_grad = buffer("entry_grad", entries * 24, MemoryUse::Device);
-      const Buffer& face_grad = buffer("face_grad", std::size_t(face_slots) * 24, MemoryUse::Device);
-      const Buffer& piece_grad = buffer("piece_grad", std::size_t(n) * n_pieces * 8, MemoryUse::Device);
+      const Buffer& face_grad =
+          buffer("face_grad", std::size_t(face_slots) * 24, MemoryUse::Device);
+      const Buffer& piece_grad =
+          buffer("piece_grad", std::size_t(n) * n_pieces * 8, MemoryUse::Device);
       grad_out = &buffer("vertex_grad", std::size_t(n) * nv * 16, MemoryUse::Readback);
       status = &buffer("status", 16, MemoryUse::Readback);
       std::memset(status->mapped(), 0, 16);
@@ -413,8 +436,10 @@ void check_mesh(const Context& c, std::span<const float> v, std::span<const std:
   const std::uint64_t limit = c.limits().max_storage_buffer_range;
   if (image_bytes > limit || std::uint64_t(s.width) * s.height > (1u << 30))
     fail_input("render size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-               " needs " + mib(image_bytes) + " per image, more than this device's largest "
-               "storage buffer (" + mib(limit) + ")");
+               " needs " + mib(image_bytes) +
+               " per image, more than this device's largest "
+               "storage buffer (" +
+               mib(limit) + ")");
   if (std::uint64_t(f.size() / 3) * 32 > limit)
     fail_input("mesh has too many faces for one image's buffers on this device");
 }

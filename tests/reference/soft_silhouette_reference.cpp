@@ -11,11 +11,11 @@ struct Projected {
 };
 
 struct PairGeometry {
-  double d;      // signed squared distance, px^2
-  int edge;      // nearest edge: 0 AB, 1 BC, 2 CA
-  double t;      // parameter of the nearest point on that edge
-  double dx, dy; // pixel minus nearest point
-  int tie_edge;  // another edge as near (within 1e-6 px^2) whose nearest point is elsewhere, or -1
+  double d;       // signed squared distance, px^2
+  int edge;       // nearest edge: 0 AB, 1 BC, 2 CA
+  double t;       // parameter of the nearest point on that edge
+  double dx, dy;  // pixel minus nearest point
+  int tie_edge;   // another edge as near (within 1e-6 px^2) whose nearest point is elsewhere, or -1
 };
 
 PairGeometry geometry(double px, double py, const Projected* q[3]) {
@@ -35,13 +35,15 @@ PairGeometry geometry(double px, double py, const Projected* q[3]) {
     if (d2 < best.d) best = {d2, e, t, dx, dy, -1};
   }
   for (int e = 0; e < 3; ++e) {
-    const bool other_point = std::abs(nx[e] - nx[best.edge]) + std::abs(ny[e] - ny[best.edge]) > 1e-3;
+    const bool other_point =
+        std::abs(nx[e] - nx[best.edge]) + std::abs(ny[e] - ny[best.edge]) > 1e-3;
     if (e != best.edge && other_point && dist[e] - best.d < 1e-6) best.tie_edge = e;
   }
   auto cross = [&](const Projected& a, const Projected& b) {
     return (b.u - a.u) * (py - a.v) - (b.v - a.v) * (px - a.u);
   };
-  double area2 = (q[1]->u - q[0]->u) * (q[2]->v - q[0]->v) - (q[1]->v - q[0]->v) * (q[2]->u - q[0]->u);
+  double area2 =
+      (q[1]->u - q[0]->u) * (q[2]->v - q[0]->v) - (q[1]->v - q[0]->v) * (q[2]->u - q[0]->u);
   double orient = area2 > 0 ? 1 : (area2 < 0 ? -1 : 0);
   bool inside = orient != 0 && orient * cross(*q[0], *q[1]) >= 0 &&
                 orient * cross(*q[1], *q[2]) >= 0 && orient * cross(*q[2], *q[0]) >= 0;
@@ -85,7 +87,8 @@ Evaluation evaluate(const Scene& s, const std::vector<double>* grad_s) {
       double prod = 1;
       for (std::size_t f = 0; f < nf; ++f) {
         if (!face_valid(s, p, f)) continue;
-        const Projected* q[3] = {&p[s.faces[3 * f]], &p[s.faces[3 * f + 1]], &p[s.faces[3 * f + 2]]};
+        const Projected* q[3] = {&p[s.faces[3 * f]], &p[s.faces[3 * f + 1]],
+                                 &p[s.faces[3 * f + 2]]};
         PairGeometry g = geometry(px, py, q);
         if (g.d >= d_max) continue;
         prod *= 1.0 / (1.0 + std::exp(-g.d / s.sigma));
@@ -96,7 +99,8 @@ Evaluation evaluate(const Scene& s, const std::vector<double>* grad_s) {
       const double coef = -(*grad_s)[pixel] / s.sigma * prod;
       for (std::size_t f = 0; f < nf; ++f) {
         if (!face_valid(s, p, f)) continue;
-        const Projected* q[3] = {&p[s.faces[3 * f]], &p[s.faces[3 * f + 1]], &p[s.faces[3 * f + 2]]};
+        const Projected* q[3] = {&p[s.faces[3 * f]], &p[s.faces[3 * f + 1]],
+                                 &p[s.faces[3 * f + 2]]};
         PairGeometry g = geometry(px, py, q);
         if (g.d >= d_max) continue;
         mix(out.pattern, (pixel * nf + f) * 4 + g.edge);

@@ -21,14 +21,14 @@ struct Scene {
 std::vector<double> pose_vertices(const std::vector<float>& vertices_object, const View& view);
 
 struct Evaluation {
-  std::vector<double> silhouette;    // H x W
-  double loss = 0;                   // when asked for
-  std::vector<double> grad_camera;   // dLoss / dV_camera, 3 per vertex, when asked for
+  std::vector<double> silhouette;   // H x W
+  double loss = 0;                  // when asked for
+  std::vector<double> grad_camera;  // dLoss / dV_camera, 3 per vertex, when asked for
   // 1 for vertices of edges that tie for nearest (within 1e-6 px^2, nearest points over 1e-3 px
   // apart) at some pixel with a gradient: there the derivative jumps.
   std::vector<std::uint8_t> kink_vertices;
-  std::uint64_t pattern = 0;         // hash of which (pixel, face) pairs count and their nearest
-                                     // edges: equal patterns mean no kink lies between two inputs
+  std::uint64_t pattern = 0;  // hash of which (pixel, face) pairs count and their nearest
+                              // edges: equal patterns mean no kink lies between two inputs
 };
 
 Evaluation silhouette(const Scene& scene);

@@ -13,9 +13,9 @@ Mesh icosphere(int levels, float radius) {
                                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
                                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
   std::vector<std::array<std::uint32_t, 3>> f = {
-      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
       {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-      {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int l = 0; l < levels; ++l) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
     auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
@@ -106,9 +106,9 @@ View random_view(std::mt19937& rng, float distance, float focal, int width, int 
   float len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   for (float& c : q) c /= len;
   const float w = q[0], x = q[1], y = q[2], z = q[3];
-  const float R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-                      2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-                      2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)};
+  const float R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
+                      2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                      2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
   View v;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) v.T_camera_from_object[4 * r + c] = R[3 * r + c];
@@ -117,8 +117,8 @@ View random_view(std::mt19937& rng, float distance, float focal, int width, int 
   v.T_camera_from_object[11] = distance * (1 + 0.1f * u(rng));
   v.T_camera_from_object[15] = 1;
   v.scale = 1.0f + 0.2f * u(rng);
-  v.K = {focal * (1 + 0.05f * u(rng)), focal * (1 + 0.05f * u(rng)),
-         width / 2.0f + 2 * u(rng), height / 2.0f + 2 * u(rng)};
+  v.K = {focal * (1 + 0.05f * u(rng)), focal * (1 + 0.05f * u(rng)), width / 2.0f + 2 * u(rng),
+         height / 2.0f + 2 * u(rng)};
   return v;
 }
 
@@ -134,8 +134,8 @@ reference::Scene reference_scene(const Mesh& mesh, const View& view, int width, 
   return s;
 }
 
-std::vector<std::uint8_t> labels_from(const std::vector<double>& silhouette, int width,
-                                      int height, std::mt19937& rng) {
+std::vector<std::uint8_t> labels_from(const std::vector<double>& silhouette, int width, int height,
+                                      std::mt19937& rng) {
   std::vector<std::uint8_t> labels(silhouette.size());
   std::uniform_int_distribution<int> shift(-3, 3);
   const int dx = shift(rng), dy = shift(rng);

@@ -33,7 +33,7 @@ reference::Scene reference_scene(const Mesh& mesh, const View& view, int width, 
 
 // Labels (0 bg, 1 object, 2 ignored) from a reference silhouette of a perturbed pose, with an
 // ignored band, so losses and gradients are non-trivial.
-std::vector<std::uint8_t> labels_from(const std::vector<double>& silhouette, int width,
-                                      int height, std::mt19937& rng);
+std::vector<std::uint8_t> labels_from(const std::vector<double>& silhouette, int width, int height,
+                                      std::mt19937& rng);
 
 }  // namespace copvk::test

@@ -71,17 +71,16 @@ class SilhouetteRenderer {
   std::vector<float> render(std::span<const View> views);
 
   struct MaskLossResult {
-    std::vector<float> loss;            // B
-    std::vector<float> grad_vertices;   // B x V x 3: dLoss_b / dV_camera
-    std::vector<float> silhouettes;     // B x H x W when asked for
+    std::vector<float> loss;           // B
+    std::vector<float> grad_vertices;  // B x V x 3: dLoss_b / dV_camera
+    std::vector<float> silhouettes;    // B x H x W when asked for
   };
   // `labels`: B x height x width values of Label.
   MaskLossResult mask_loss(std::span<const View> views, std::span<const std::uint8_t> labels,
                            MaskLossKind kind, bool keep_silhouettes = false);
 
   // Vertex gradients (B x V x 3, camera frame) for a given dL/dS image per view.
-  std::vector<float> backward(std::span<const View> views,
-                              std::span<const float> grad_silhouettes);
+  std::vector<float> backward(std::span<const View> views, std::span<const float> grad_silhouettes);
 
   const RenderStats& stats() const;
 

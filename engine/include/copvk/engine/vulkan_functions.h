@@ -8,73 +8,73 @@
 
 namespace copvk {
 
-#define COPVK_GLOBAL_FUNCTIONS(X) \
-  X(vkCreateInstance)             \
+#define COPVK_GLOBAL_FUNCTIONS(X)       \
+  X(vkCreateInstance)                   \
   X(vkEnumerateInstanceLayerProperties) \
   X(vkEnumerateInstanceExtensionProperties)
 
-#define COPVK_INSTANCE_FUNCTIONS(X)            \
-  X(vkDestroyInstance)                         \
-  X(vkEnumeratePhysicalDevices)                \
-  X(vkGetPhysicalDeviceProperties)             \
-  X(vkGetPhysicalDeviceProperties2)            \
-  X(vkGetPhysicalDeviceFeatures2)              \
-  X(vkGetPhysicalDeviceQueueFamilyProperties)  \
-  X(vkGetPhysicalDeviceMemoryProperties)       \
-  X(vkEnumerateDeviceExtensionProperties)      \
-  X(vkCreateDevice)                            \
+#define COPVK_INSTANCE_FUNCTIONS(X)           \
+  X(vkDestroyInstance)                        \
+  X(vkEnumeratePhysicalDevices)               \
+  X(vkGetPhysicalDeviceProperties)            \
+  X(vkGetPhysicalDeviceProperties2)           \
+  X(vkGetPhysicalDeviceFeatures2)             \
+  X(vkGetPhysicalDeviceQueueFamilyProperties) \
+  X(vkGetPhysicalDeviceMemoryProperties)      \
+  X(vkEnumerateDeviceExtensionProperties)     \
+  X(vkCreateDevice)                           \
   X(vkGetDeviceProcAddr)
 
-#define COPVK_DEBUG_FUNCTIONS(X)       \
-  X(vkCreateDebugUtilsMessengerEXT)    \
+#define COPVK_DEBUG_FUNCTIONS(X)    \
+  X(vkCreateDebugUtilsMessengerEXT) \
   X(vkDestroyDebugUtilsMessengerEXT)
 
-#define COPVK_DEVICE_FUNCTIONS(X)        \
-  X(vkDestroyDevice)                     \
-  X(vkGetDeviceQueue)                    \
-  X(vkCreateBuffer)                      \
-  X(vkDestroyBuffer)                     \
-  X(vkGetBufferMemoryRequirements)       \
-  X(vkAllocateMemory)                    \
-  X(vkFreeMemory)                        \
-  X(vkBindBufferMemory)                  \
-  X(vkMapMemory)                         \
-  X(vkUnmapMemory)                       \
-  X(vkCreateShaderModule)                \
-  X(vkDestroyShaderModule)               \
-  X(vkCreateDescriptorSetLayout)         \
-  X(vkDestroyDescriptorSetLayout)        \
-  X(vkCreatePipelineLayout)              \
-  X(vkDestroyPipelineLayout)             \
-  X(vkCreateComputePipelines)            \
-  X(vkDestroyPipeline)                   \
-  X(vkCreateDescriptorPool)              \
-  X(vkDestroyDescriptorPool)             \
-  X(vkResetDescriptorPool)               \
-  X(vkAllocateDescriptorSets)            \
-  X(vkUpdateDescriptorSets)              \
-  X(vkCreateCommandPool)                 \
-  X(vkDestroyCommandPool)                \
-  X(vkAllocateCommandBuffers)            \
-  X(vkResetCommandBuffer)                \
-  X(vkBeginCommandBuffer)                \
-  X(vkEndCommandBuffer)                  \
-  X(vkCmdBindPipeline)                   \
-  X(vkCmdBindDescriptorSets)             \
-  X(vkCmdPushConstants)                  \
-  X(vkCmdDispatch)                       \
-  X(vkCmdPipelineBarrier)                \
-  X(vkCmdFillBuffer)                     \
-  X(vkCmdCopyBuffer)                     \
-  X(vkCmdWriteTimestamp)                 \
-  X(vkCreateQueryPool)                   \
-  X(vkDestroyQueryPool)                  \
-  X(vkCmdResetQueryPool)                 \
-  X(vkGetQueryPoolResults)               \
-  X(vkCreateFence)                       \
-  X(vkDestroyFence)                      \
-  X(vkResetFences)                       \
-  X(vkWaitForFences)                     \
+#define COPVK_DEVICE_FUNCTIONS(X)  \
+  X(vkDestroyDevice)               \
+  X(vkGetDeviceQueue)              \
+  X(vkCreateBuffer)                \
+  X(vkDestroyBuffer)               \
+  X(vkGetBufferMemoryRequirements) \
+  X(vkAllocateMemory)              \
+  X(vkFreeMemory)                  \
+  X(vkBindBufferMemory)            \
+  X(vkMapMemory)                   \
+  X(vkUnmapMemory)                 \
+  X(vkCreateShaderModule)          \
+  X(vkDestroyShaderModule)         \
+  X(vkCreateDescriptorSetLayout)   \
+  X(vkDestroyDescriptorSetLayout)  \
+  X(vkCreatePipelineLayout)        \
+  X(vkDestroyPipelineLayout)       \
+  X(vkCreateComputePipelines)      \
+  X(vkDestroyPipeline)             \
+  X(vkCreateDescriptorPool)        \
+  X(vkDestroyDescriptorPool)       \
+  X(vkResetDescriptorPool)         \
+  X(vkAllocateDescriptorSets)      \
+  X(vkUpdateDescriptorSets)        \
+  X(vkCreateCommandPool)           \
+  X(vkDestroyCommandPool)          \
+  X(vkAllocateCommandBuffers)      \
+  X(vkResetCommandBuffer)          \
+  X(vkBeginCommandBuffer)          \
+  X(vkEndCommandBuffer)            \
+  X(vkCmdBindPipeline)             \
+  X(vkCmdBindDescriptorSets)       \
+  X(vkCmdPushConstants)            \
+  X(vkCmdDispatch)                 \
+  X(vkCmdPipelineBarrier)          \
+  X(vkCmdFillBuffer)               \
+  X(vkCmdCopyBuffer)               \
+  X(vkCmdWriteTimestamp)           \
+  X(vkCreateQueryPool)             \
+  X(vkDestroyQueryPool)            \
+  X(vkCmdResetQueryPool)           \
+  X(vkGetQueryPoolResults)         \
+  X(vkCreateFence)                 \
+  X(vkDestroyFence)                \
+  X(vkResetFences)                 \
+  X(vkWaitForFences)               \
   X(vkQueueSubmit)
 
 #define COPVK_DECLARE_POINTER(name) PFN_##name name = nullptr;
