@@ -1,4 +1,9 @@
-// Target labels, 4 per uint (byte i of word w is pixel 4w + i): 0 background, 1 object, 2 ignored.
+// Target labels in tile order: one uint per (tile, lane) holds 2 bits for each of the lane's
+// pixels k (bits 2k, 2k+1): 0 background, 1 object, 2 ignored. One load per lane instead of one
+// per pixel. Needs `labels` declared.
 const uint LABEL_OBJECT = 1u;
 const uint LABEL_IGNORED = 2u;
-uint label_at(uint pixel) { return (labels[pixel >> 2u] >> (8u * (pixel & 3u))) & 0xffu; }
+uint lane_labels(TilePixel t) {
+  return labels[t.tile * gl_SubgroupSize + gl_SubgroupInvocationID];
+}
+uint label_of(uint lane_word, uint k) { return (lane_word >> (2u * k)) & 3u; }

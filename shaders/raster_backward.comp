@@ -4,7 +4,7 @@
 // list, dL/dd_f = G * (-1/sigma) * p_f * (1 - S) at each pixel is chained to the two vertices
 // of the nearest edge, summed over the tile with subgroupAdd and stored once per entry: no
 // atomics, and the sum does not depend on scheduling. G = dL/dS comes from the mask loss
-// (labels + per-image scale) or from a given image.
+// (labels + per-image scale) or, with GRAD_FROM_IMAGE, from a given image.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_vote : require
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -18,10 +18,11 @@ layout(std430, binding = 2) readonly buffer Transmit { float transmit[]; };
 layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
 layout(std430, binding = 4) readonly buffer ImageLoss { vec4 image_loss[]; };
 layout(std430, binding = 5) readonly buffer GradImage { float grad_image[]; };
-layout(std430, binding = 6) writeonly buffer EntryGrad { vec2 entry_grad[]; };
+layout(std430, binding = 6) writeonly buffer EntryGrad { float entry_grad[]; };
 layout(std430, binding = 7) buffer Status { uint status[]; };
 #include "list_triangle.glsl"
 #include "labels.glsl"
+layout(constant_id = 13) const bool GRAD_FROM_IMAGE = false;
 
 void main() {
   TilePixel t = tile_pixel();
@@ -32,19 +33,21 @@ void main() {
   }
   float coef[MAX_PIXELS_PER_LANE];  // dL/dd_f = coef * p_f at each pixel
   bool any_live = false;
+  float scale = GRAD_FROM_IMAGE ? 0.0 : image_loss[t.image].w;
+  uint word = GRAD_FROM_IMAGE ? 0u : lane_labels(t);
   for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
     coef[k] = 0.0;
     if (!in_image(t, k)) continue;
     uint index = pixel_index(t, k);
     float one_minus_s = transmit[index];
     float g;
-    if (pc.mode == MODE_GRAD_FROM_LABELS) {
-      uint label = label_at(index);
+    if (GRAD_FROM_IMAGE) {
+      g = grad_image[index];
+    } else {
+      uint label = label_of(word, k);
       float keep = label == LABEL_IGNORED ? 0.0 : 1.0;
       float ref = label == LABEL_OBJECT ? 1.0 : 0.0;
-      g = image_loss[t.image].w * keep * (keep * (1.0 - one_minus_s) - ref);
-    } else {
-      g = grad_image[index];
+      g = scale * keep * (keep * (1.0 - one_minus_s) - ref);
     }
     bool live = g != 0.0 && one_minus_s >= SATURATED;
     coef[k] = live ? -g * pc.inv_sigma * one_minus_s : 0.0;
@@ -78,10 +81,11 @@ void main() {
     ga = subgroupAdd(ga);
     gb = subgroupAdd(gb);
     gc = subgroupAdd(gc);
-    if (subgroupElect()) {
-      entry_grad[3u * e + 0u] = ga;
-      entry_grad[3u * e + 1u] = gb;
-      entry_grad[3u * e + 2u] = gc;
-    }
+    // Lane j < 6 stores float j: one store instruction for the entry instead of six with a
+    // single active lane (lavapipe turns each into a per-lane loop).
+    uint lane = gl_SubgroupInvocationID;
+    float mine = lane == 0u ? ga.x : lane == 1u ? ga.y : lane == 2u ? gb.x
+               : lane == 3u ? gb.y : lane == 4u ? gc.x : gc.y;
+    if (lane < 6u) entry_grad[6u * e + lane] = mine;
   }
 }

@@ -2,8 +2,10 @@
 #extension GL_GOOGLE_include_directive : require
 // Soft silhouette, one tile per subgroup: each pixel multiplies 1 - p_f over the faces of its
 // tile's list (entries [seg_begin, seg_end) in this pass), p_f = sigmoid(-d_f / sigma).
-// `transmit` holds the running product 1 - S across passes. With mode MODE_FORWARD_LOSS, each
-// tile also stores its sums of (keep * S - ref)^2 and ref for the mask loss.
+// `transmit` holds the running product 1 - S across passes. With WITH_LOSS, each tile also
+// stores its sums of (keep * S - ref)^2 and ref for the mask loss. The variants are
+// specialization constants so that lavapipe, which runs both sides of every branch, never
+// issues a load the variant does not need.
 #extension GL_KHR_shader_subgroup_vote : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_ballot : require
@@ -18,6 +20,8 @@ layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
 layout(std430, binding = 4) writeonly buffer TilePartials { vec2 tile_partials[]; };
 #include "list_triangle.glsl"
 #include "labels.glsl"
+layout(constant_id = 13) const bool FIRST_PASS = true;
+layout(constant_id = 14) const bool WITH_LOSS = false;
 
 void main() {
   TilePixel t = tile_pixel();
@@ -28,7 +32,7 @@ void main() {
   uint end = min(list_begin + pc.seg_end, list_end);
   float prod[MAX_PIXELS_PER_LANE];
   for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
-    prod[k] = pc.seg_begin == 0u || !in_image(t, k) ? 1.0 : transmit[pixel_index(t, k)];
+    prod[k] = FIRST_PASS || !in_image(t, k) ? 1.0 : transmit[pixel_index(t, k)];
   }
   // Saturation is checked per block of entries: a vote on every entry costs more than it saves
   // on meshes like the EPIC mug, while dense meshes still stop early.
@@ -50,19 +54,18 @@ void main() {
       }
     }
   }
+  uint word = WITH_LOSS ? lane_labels(t) : 0u;
   vec2 mine = vec2(0.0);
   for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
     if (!in_image(t, k)) continue;
-    uint index = pixel_index(t, k);
-    transmit[index] = prod[k];
-    if (pc.mode != MODE_FORWARD_LOSS) continue;
-    uint label = label_at(index);
+    transmit[pixel_index(t, k)] = prod[k];
+    uint label = label_of(word, k);
     float keep = label == LABEL_IGNORED ? 0.0 : 1.0;
     float ref = label == LABEL_OBJECT ? 1.0 : 0.0;
     float r = keep * (1.0 - prod[k]) - ref;
     mine += vec2(r * r, ref);
   }
-  if (pc.mode != MODE_FORWARD_LOSS) return;
+  if (!WITH_LOSS) return;
   // Every pass rewrites the partials; the last pass leaves the final ones.
   vec2 total = subgroupAdd(mine);
   if (subgroupElect()) tile_partials[t.tile] = total;

@@ -23,12 +23,8 @@ layout(push_constant) uniform RasterParams {
   uint mode;
 } pc;
 
-const uint MODE_FORWARD_ONLY = 0u;
-const uint MODE_FORWARD_LOSS = 1u;     // forward also sums the mask-loss partials per tile
 const uint MODE_LOSS_NORMALIZED = 0u;  // E_mask of SPEC.md
 const uint MODE_LOSS_SUM_SQUARES = 1u; // plain sum over pixels of (keep*S - ref)^2
-const uint MODE_GRAD_FROM_LABELS = 0u;
-const uint MODE_GRAD_FROM_IMAGE = 1u;
 
 // Linear invocation index over a 2D grid of workgroups (the grid is 2D only to respect the
 // device's per-dimension workgroup-count limit).

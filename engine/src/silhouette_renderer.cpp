@@ -84,7 +84,10 @@ struct SilhouetteRenderer::Impl {
   Buffer vertices, faces, pieces, incidence, vertex_pieces;
 
   ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
-      raster_forward, loss_reduce, raster_backward, face_gradients, vertex_gradients;
+      loss_reduce, face_gradients, vertex_gradients;
+  // Raster variants (specialization constants 13, 14), made on first use.
+  std::map<std::pair<bool, bool>, std::unique_ptr<ComputePipeline>> forward_variants;
+  std::map<bool, std::unique_ptr<ComputePipeline>> backward_variants;
   CommandStream stream;
 
   // Per-chunk buffers, grown on demand and kept.
@@ -114,9 +117,7 @@ struct SilhouetteRenderer::Impl {
         scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams)),
         scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
         scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
-        raster_forward(c, "raster_forward", 5, sizeof(RasterParams), spec),
         loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec),
-        raster_backward(c, "raster_backward", 8, sizeof(RasterParams), spec),
         face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec),
         vertex_gradients(c, "vertex_gradients", 8, sizeof(RasterParams), spec),
         stream(c, s.timestamps) {
@@ -139,6 +140,50 @@ struct SilhouetteRenderer::Impl {
     std::memcpy(incidence.mapped(), topo.incidence.data(), topo.incidence.size() * 4);
     vertex_pieces = Buffer(c, topo.vertex_pieces.size() * 4, MemoryUse::Upload);
     std::memcpy(vertex_pieces.mapped(), topo.vertex_pieces.data(), topo.vertex_pieces.size() * 4);
+  }
+
+  const ComputePipeline& raster_forward(bool first_pass, bool with_loss) {
+    auto& slot = forward_variants[{first_pass, with_loss}];
+    if (!slot) {
+      auto variant = spec;
+      variant.push_back(first_pass);
+      variant.push_back(with_loss);
+      slot = std::make_unique<ComputePipeline>(ctx, "raster_forward", 5, sizeof(RasterParams),
+                                               variant);
+    }
+    return *slot;
+  }
+
+  const ComputePipeline& raster_backward(bool grad_from_image) {
+    auto& slot = backward_variants[grad_from_image];
+    if (!slot) {
+      auto variant = spec;
+      variant.push_back(grad_from_image);
+      slot = std::make_unique<ComputePipeline>(ctx, "raster_backward", 8, sizeof(RasterParams),
+                                               variant);
+    }
+    return *slot;
+  }
+
+  // Labels in the shaders' tile order (labels.glsl): 2 bits per pixel, one word per
+  // (tile, lane) holding the lane's column of pixels.
+  void pack_labels(const std::uint8_t* src, std::uint32_t n_images, std::uint32_t* words) const {
+    const std::uint32_t lanes = ctx.limits().subgroup_size;
+    const std::uint32_t step = tile.h / tile.px;  // rows between a lane's pixels
+    std::memset(words, 0, std::size_t(n_images) * tiles_x * tiles_y * lanes * 4);
+    std::vector<std::uint32_t> column_word(settings.width);  // word offset of x within its row
+    for (std::uint32_t x = 0; x < settings.width; ++x)
+      column_word[x] = (x / tile.w) * lanes + x % tile.w;
+    for (std::uint32_t b = 0; b < n_images; ++b)
+      for (std::uint32_t y = 0; y < settings.height; ++y) {
+        const std::uint32_t ly = y % tile.h;
+        std::uint32_t* row = words + std::size_t((b * tiles_y + y / tile.h) * tiles_x) * lanes +
+                             (ly % step) * tile.w;
+        const std::uint32_t shift = 2 * (ly / step);
+        const std::uint8_t* in = src + (std::size_t(b) * settings.height + y) * settings.width;
+        for (std::uint32_t x = 0; x < settings.width; ++x)
+          row[column_word[x]] |= std::uint32_t(in[x]) << shift;
+      }
   }
 
   const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
@@ -320,20 +365,15 @@ struct SilhouetteRenderer::Impl {
     dispatch_threads(
         bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_list},
         &p, face_slots, kThreads);
-    const Buffer& labels = buffer("labels", div_up(px, 4) * std::size_t(4), MemoryUse::Upload);
-    const Buffer& tile_partials =
-        buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
-    if (job == Job::MaskLoss) {
-      auto* words = labels.as<std::uint32_t>();
-      std::memset(words, 0, div_up(px, 4) * std::size_t(4));
-      const std::uint8_t* src = all_labels.data() + first * pixels();
-      for (std::size_t i = 0; i < px; ++i) words[i >> 2] |= std::uint32_t(src[i]) << (8 * (i & 3));
-    }
-    p.mode = job == Job::MaskLoss ? 1 : 0;
+    const Buffer& labels = buffer(
+        "labels", std::size_t(tiles) * ctx.limits().subgroup_size * 4, MemoryUse::Upload);
+    const Buffer& tile_partials = buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
+    if (job == Job::MaskLoss)
+      pack_labels(all_labels.data() + first * pixels(), n, labels.as<std::uint32_t>());
     for (std::uint32_t s = 0; s < passes; ++s) {
       p.seg_begin = s * settings.max_list_pass;
       p.seg_end = p.seg_begin + settings.max_list_pass;
-      dispatch_threads(raster_forward,
+      dispatch_threads(raster_forward(s == 0, job == Job::MaskLoss),
                        {&tile_offset, &tile_list, &transmit, &labels, &tile_partials}, &p,
                        tile_groups, 1);
     }
@@ -364,11 +404,10 @@ struct SilhouetteRenderer::Impl {
         dispatch_threads(loss_reduce, {&tile_partials, loss_out}, &p, n, 1);
       }
       stream.fill(entry_grad, 0);
-      p.mode = job == Job::MaskLoss ? 0 : 1;
       for (std::uint32_t s = 0; s < passes; ++s) {
         p.seg_begin = s * settings.max_list_pass;
         p.seg_end = p.seg_begin + settings.max_list_pass;
-        dispatch_threads(raster_backward,
+        dispatch_threads(raster_backward(job == Job::GradImage),
                          {&tile_offset, &tile_list, &transmit, &labels, loss_out, &grad_image,
                           &entry_grad, status},
                          &p, tile_groups, 1);
