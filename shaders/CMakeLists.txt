@@ -10,6 +10,7 @@ set(COPVK_SHADERS
   raster_forward
   mask_loss_reduce
   raster_backward
+  raster_fused
   face_gradients
   vertex_gradients
 )

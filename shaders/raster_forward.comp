@@ -20,50 +20,25 @@ layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
 layout(std430, binding = 4) writeonly buffer TilePartials { vec2 tile_partials[]; };
 #include "list_triangle.glsl"
 #include "labels.glsl"
+#include "transmittance_loop.glsl"
 layout(constant_id = 13) const bool FIRST_PASS = true;
 layout(constant_id = 14) const bool WITH_LOSS = false;
 
 void main() {
   TilePixel t = tile_pixel();
   if (!tile_exists(t)) return;
-  uint list_begin = tile_offset[t.tile];
-  uint list_end = tile_offset[t.tile + 1u];
-  uint begin = min(list_begin + pc.seg_begin, list_end);
-  uint end = min(list_begin + pc.seg_end, list_end);
+  uint begin, end;
+  list_range(t, begin, end);
   float prod[MAX_PIXELS_PER_LANE];
-  for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
+  for (uint k = 0u; k < PIXELS_PER_LANE; ++k)
     prod[k] = FIRST_PASS || !in_image(t, k) ? 1.0 : transmit[pixel_index(t, k)];
-  }
-  // Saturation is checked per block of entries: a vote on every entry costs more than it saves
-  // on meshes like the EPIC mug, while dense meshes still stop early.
-  const uint BLOCK = 32u;
-  for (uint block = begin; block < end; block += BLOCK) {
-    bool saturated = true;
-    for (uint k = 0u; k < PIXELS_PER_LANE; ++k) saturated = saturated && prod[k] < SATURATED;
-    if (subgroupAll(saturated)) break;
-    uint block_end = min(block + BLOCK, end);
-    for (uint i = block; i < block_end; ++i) {
-      uint entry;
-      Triangle tri = load_list_triangle(i, entry);
-      for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
-        uint edge;
-        float s;
-        vec2 diff;
-        float d = signed_sq_distance(pixel_centre(t, k), tri, edge, s, diff);
-        if (d < pc.d_max) prod[k] *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
-      }
-    }
-  }
+  multiply_transmittance(t, begin, end, prod);
   uint word = WITH_LOSS ? lane_labels(t) : 0u;
   vec2 mine = vec2(0.0);
   for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
     if (!in_image(t, k)) continue;
     transmit[pixel_index(t, k)] = prod[k];
-    uint label = label_of(word, k);
-    float keep = label == LABEL_IGNORED ? 0.0 : 1.0;
-    float ref = label == LABEL_OBJECT ? 1.0 : 0.0;
-    float r = keep * (1.0 - prod[k]) - ref;
-    mine += vec2(r * r, ref);
+    mine += loss_terms(label_of(word, k), 1.0 - prod[k]);
   }
   if (!WITH_LOSS) return;
   // Every pass rewrites the partials; the last pass leaves the final ones.

@@ -5,6 +5,7 @@
 //   mode 0: per (image, piece), sum the corner gradients of the piece's incidences (all k).
 //   mode 1: per (image, vertex), sum its pieces and chain d(u, v)/d(x, y, z) of the projection
 //           u = fx x / z + cx, v = fy y / z + cy into camera-frame gradients.
+//   mode 2: as mode 1, and zero for images whose E_mask was clamped (image_loss.w == 0).
 #include "raster_params.glsl"
 #include "views.glsl"
 layout(local_size_x = 256) in;
@@ -16,6 +17,7 @@ layout(std430, binding = 4) buffer PieceGrad { vec2 piece_grad[]; };
 layout(std430, binding = 5) readonly buffer Projected { vec4 projected[]; };
 layout(std430, binding = 6) readonly buffer Views { View views[]; };
 layout(std430, binding = 7) writeonly buffer VertexGrad { vec4 vertex_grad[]; };
+layout(std430, binding = 8) readonly buffer ImageLoss { vec4 image_loss[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
@@ -37,6 +39,7 @@ void main() {
   vec2 g = vec2(0.0);
   for (uint i = vertex_pieces[v]; i < vertex_pieces[v + 1u]; ++i) g += piece_grad[b * N_PIECES + i];
   vec3 out_grad = vec3(0.0);
+  if (pc.mode == 2u && image_loss[b].w == 0.0) g = vec2(0.0);
   if (g != vec2(0.0)) {
     vec4 q = projected[id];
     vec4 k = views[b].intrinsics;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "support/scenes.h"
 #include "support/test_context.h"
@@ -39,11 +40,15 @@ TEST_CASE("mask-loss gradients match the reference", "[backward]") {
                         {test::two_boxes(), 37, 41, 40.0f},
                         {test::triangle_soup(50, 9), 40, 40, 36.0f}};
   std::uint32_t seed = 10;
+  // Long list passes take the fused forward+backward pass; 4-entry passes the separate ones.
   for (const Case& c : cases) {
-    for (MaskLossKind kind : {MaskLossKind::Normalized, MaskLossKind::SumOfSquares}) {
+    for (auto [kind, pass_length] : {std::pair{MaskLossKind::Normalized, 16384u},
+                                     std::pair{MaskLossKind::SumOfSquares, 16384u},
+                                     std::pair{MaskLossKind::Normalized, 4u}}) {
       RenderSettings s;
       s.width = c.width;
       s.height = c.height;
+      s.max_list_pass = pass_length;
       SilhouetteRenderer renderer(test::context(), c.mesh.vertices, c.mesh.faces, s);
       std::mt19937 rng(seed++);
       std::vector<View> views;
@@ -67,10 +72,16 @@ TEST_CASE("mask-loss gradients match the reference", "[backward]") {
         std::vector<std::uint8_t> lb(labels.begin() + std::size_t(b) * c.width * c.height,
                                      labels.begin() + std::size_t(b + 1) * c.width * c.height);
         auto ref = reference::mask_loss(scenes[b], lb, kind);
-        INFO("view " << b << " loss " << ref.loss << " kind " << int(kind));
+        INFO("view " << b << " loss " << ref.loss << " kind " << int(kind) << " pass length "
+                      << pass_length);
         REQUIRE(ref.loss > 0);
         REQUIRE(max_abs(ref.grad_camera) > 0);
         CHECK(std::abs(gpu.loss[b] - ref.loss) <= 1e-4 * std::max(1.0, std::abs(ref.loss)));
+        double worst = 0;  // the silhouettes kept by the loss call are the forward's
+        for (std::size_t i = 0; i < ref.silhouette.size(); ++i)
+          worst = std::max(worst, std::abs(gpu.silhouettes[b * ref.silhouette.size() + i] -
+                                           ref.silhouette[i]));
+        CHECK(worst <= 1e-4);
         CHECK(relative_error(gpu.grad_vertices.data() + std::size_t(b) * c.mesh.vertex_count() * 3,
                              ref.grad_camera) <= 1e-3);
       }
@@ -89,6 +100,11 @@ TEST_CASE("a clamped mask loss has zero gradient", "[backward]") {
   std::vector<std::uint8_t> labels(32 * 32, 0);
   labels[0] = 1;  // one object pixel: the normalised loss is far above 100
   auto out = renderer.mask_loss(views, labels, MaskLossKind::Normalized);
+  CHECK(out.loss[0] == Approx(100.0f));
+  for (float g : out.grad_vertices) REQUIRE(g == 0.0f);
+  s.max_list_pass = 2;  // the separate forward and backward passes clamp too
+  SilhouetteRenderer multipass(test::context(), mesh.vertices, mesh.faces, s);
+  out = multipass.mask_loss(views, labels, MaskLossKind::Normalized);
   CHECK(out.loss[0] == Approx(100.0f));
   for (float g : out.grad_vertices) REQUIRE(g == 0.0f);
 }

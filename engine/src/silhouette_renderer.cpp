@@ -88,6 +88,7 @@ struct SilhouetteRenderer::Impl {
   // Raster variants (specialization constants 13, 14), made on first use.
   std::map<std::pair<bool, bool>, std::unique_ptr<ComputePipeline>> forward_variants;
   std::map<bool, std::unique_ptr<ComputePipeline>> backward_variants;
+  std::map<bool, std::unique_ptr<ComputePipeline>> fused_variants;
   CommandStream stream;
 
   // Per-chunk buffers, grown on demand and kept.
@@ -119,7 +120,7 @@ struct SilhouetteRenderer::Impl {
         scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
         loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec),
         face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec),
-        vertex_gradients(c, "vertex_gradients", 8, sizeof(RasterParams), spec),
+        vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
     for (std::uint32_t i = 0; i < nv; ++i) {
@@ -149,6 +150,17 @@ struct SilhouetteRenderer::Impl {
       variant.push_back(first_pass);
       variant.push_back(with_loss);
       slot = std::make_unique<ComputePipeline>(ctx, "raster_forward", 5, sizeof(RasterParams),
+                                               variant);
+    }
+    return *slot;
+  }
+
+  const ComputePipeline& raster_fused(bool store_silhouette) {
+    auto& slot = fused_variants[store_silhouette];
+    if (!slot) {
+      auto variant = spec;
+      variant.push_back(store_silhouette);
+      slot = std::make_unique<ComputePipeline>(ctx, "raster_fused", 8, sizeof(RasterParams),
                                                variant);
     }
     return *slot;
@@ -308,6 +320,39 @@ struct SilhouetteRenderer::Impl {
     }
   }
 
+  // dE/dS_p = scale * keep * (keep * S - ref): 2 / (sum ref + 1e-7) for E_mask, 2 for the plain
+  // sum of squares. The clamp of E_mask at 100 is applied to the vertex gradients later.
+  static float gradient_scale(std::span<const std::uint8_t> labels, MaskLossKind kind) {
+    if (kind == MaskLossKind::SumOfSquares) return 2.0f;
+    std::size_t object = 0;
+    for (std::uint8_t l : labels) object += l == std::uint8_t(Label::Object);
+    return 2.0f / (float(object) + 1e-7f);
+  }
+
+  // Entry gradients -> per (face, k) -> per vertex piece -> per camera-frame vertex; with
+  // `clamp`, images whose E_mask is clamped at 100 get zero gradients.
+  void record_vertex_gradients(RasterParams p, std::uint32_t n, std::uint32_t face_slots,
+                               const Buffer& entry_grad, const Buffer& image_loss,
+                               const Buffer& projected, const Buffer& view_buf,
+                               const Buffer& grad_out, bool clamp) {
+    const Buffer& face_grad = buffer("face_grad", std::size_t(face_slots) * 24, MemoryUse::Device);
+    const Buffer& piece_grad =
+        buffer("piece_grad", std::size_t(n) * n_pieces * 8, MemoryUse::Device);
+    const Buffer& entry_offset = pool.at("entry_offset");
+    dispatch_threads(face_gradients, {&entry_offset, &entry_grad, &face_grad}, &p, face_slots,
+                     kThreads);
+    p.mode = 0;
+    dispatch_threads(vertex_gradients,
+                     {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
+                      &view_buf, &grad_out, &image_loss},
+                     &p, std::uint64_t(n) * n_pieces, kThreads);
+    p.mode = clamp ? 2 : 1;
+    dispatch_threads(vertex_gradients,
+                     {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
+                      &view_buf, &grad_out, &image_loss},
+                     &p, std::uint64_t(n) * nv, kThreads);
+  }
+
   bool run_chunk(Job job, std::span<const View> views, std::span<const std::uint8_t> all_labels,
                  std::span<const float> all_grad, MaskLossKind kind, bool want_silhouettes,
                  std::size_t first, MaskLossResult& out) {
@@ -360,6 +405,9 @@ struct SilhouetteRenderer::Impl {
     const std::uint32_t passes =
         std::max<std::uint32_t>(1, div_up(max_list, settings.max_list_pass));
 
+    // Without a list long enough to need several passes, the mask loss's forward and backward
+    // run fused in one pass over the tiles.
+    const bool fused = job == Job::MaskLoss && passes == 1;
     stream.begin();
     stream.fill(tile_cursor, 0);
     dispatch_threads(
@@ -370,61 +418,63 @@ struct SilhouetteRenderer::Impl {
     const Buffer& tile_partials = buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
     if (job == Job::MaskLoss)
       pack_labels(all_labels.data() + first * pixels(), n, labels.as<std::uint32_t>());
-    for (std::uint32_t s = 0; s < passes; ++s) {
-      p.seg_begin = s * settings.max_list_pass;
-      p.seg_end = p.seg_begin + settings.max_list_pass;
-      dispatch_threads(raster_forward(s == 0, job == Job::MaskLoss),
-                       {&tile_offset, &tile_list, &transmit, &labels, &tile_partials}, &p,
-                       tile_groups, 1);
+    const Buffer* loss_out = nullptr;
+    const Buffer* grad_out = nullptr;
+    const Buffer* status = nullptr;
+    const Buffer* entry_grad = nullptr;
+    if (job != Job::Forward) {
+      loss_out = &buffer("image_loss", std::size_t(n) * 16, MemoryUse::Readback);
+      entry_grad = &buffer("entry_grad", entries * 24, MemoryUse::Device);
+      grad_out = &buffer("vertex_grad", std::size_t(n) * nv * 16, MemoryUse::Readback);
+      status = &buffer("status", 16, MemoryUse::Readback);
+      std::memset(status->mapped(), 0, 16);
+      stream.fill(*entry_grad, 0);
+    }
+    if (fused) {
+      const Buffer& scale = buffer("image_scale", std::size_t(n) * 4, MemoryUse::Upload);
+      for (std::uint32_t b = 0; b < n; ++b)
+        scale.as<float>()[b] = gradient_scale(all_labels.subspan((first + b) * pixels(), pixels()), kind);
+      p.seg_begin = 0;
+      p.seg_end = settings.max_list_pass;
+      dispatch_threads(raster_fused(want_silhouettes),
+                       {&tile_offset, &tile_list, &transmit, &labels, &tile_partials, &scale,
+                        entry_grad, status},
+                       &p, tile_groups, 1);
+    } else {
+      for (std::uint32_t s = 0; s < passes; ++s) {
+        p.seg_begin = s * settings.max_list_pass;
+        p.seg_end = p.seg_begin + settings.max_list_pass;
+        dispatch_threads(raster_forward(s == 0, job == Job::MaskLoss),
+                         {&tile_offset, &tile_list, &transmit, &labels, &tile_partials}, &p,
+                         tile_groups, 1);
+      }
     }
     const Buffer* silhouettes = nullptr;
     if (want_silhouettes) {
       silhouettes = &buffer("silhouettes", px * 4, MemoryUse::Readback);
       stream.copy(transmit, *silhouettes, px * 4);
     }
-    const Buffer* loss_out = nullptr;
-    const Buffer* grad_out = nullptr;
-    const Buffer* status = nullptr;
-    if (job != Job::Forward) {
+    if (job == Job::MaskLoss) {
+      p.mode = kind == MaskLossKind::Normalized ? 0 : 1;
+      dispatch_threads(loss_reduce, {&tile_partials, loss_out}, &p, n, 1);
+    }
+    if (job != Job::Forward && !fused) {
       const Buffer& grad_image =
           buffer("grad_image", job == Job::GradImage ? px * 4 : 4, MemoryUse::Upload);
       if (job == Job::GradImage)
         std::memcpy(grad_image.mapped(), all_grad.data() + first * pixels(), px * 4);
-      loss_out = &buffer("image_loss", std::size_t(n) * 16, MemoryUse::Readback);
-      const Buffer& entry_grad = buffer("entry_grad", entries * 24, MemoryUse::Device);
-      const Buffer& face_grad =
-          buffer("face_grad", std::size_t(face_slots) * 24, MemoryUse::Device);
-      const Buffer& piece_grad =
-          buffer("piece_grad", std::size_t(n) * n_pieces * 8, MemoryUse::Device);
-      grad_out = &buffer("vertex_grad", std::size_t(n) * nv * 16, MemoryUse::Readback);
-      status = &buffer("status", 16, MemoryUse::Readback);
-      std::memset(status->mapped(), 0, 16);
-      if (job == Job::MaskLoss) {
-        p.mode = kind == MaskLossKind::Normalized ? 0 : 1;
-        dispatch_threads(loss_reduce, {&tile_partials, loss_out}, &p, n, 1);
-      }
-      stream.fill(entry_grad, 0);
       for (std::uint32_t s = 0; s < passes; ++s) {
         p.seg_begin = s * settings.max_list_pass;
         p.seg_end = p.seg_begin + settings.max_list_pass;
         dispatch_threads(raster_backward(job == Job::GradImage),
                          {&tile_offset, &tile_list, &transmit, &labels, loss_out, &grad_image,
-                          &entry_grad, status},
+                          entry_grad, status},
                          &p, tile_groups, 1);
       }
-      dispatch_threads(face_gradients, {&entry_offset, &entry_grad, &face_grad}, &p, face_slots,
-                       kThreads);
-      p.mode = 0;
-      dispatch_threads(vertex_gradients,
-                       {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
-                        &view_buf, grad_out},
-                       &p, std::uint64_t(n) * n_pieces, kThreads);
-      p.mode = 1;
-      dispatch_threads(vertex_gradients,
-                       {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
-                        &view_buf, grad_out},
-                       &p, std::uint64_t(n) * nv, kThreads);
     }
+    if (job != Job::Forward)
+      record_vertex_gradients(p, n, face_slots, *entry_grad, *loss_out, projected, view_buf,
+                              *grad_out, job == Job::MaskLoss);
     stream.submit_and_wait();
     add_timings();
 

@@ -1,0 +1,25 @@
+// Multiplies each of the invocation's pixels' 1 - S by 1 - p_f for list entries [begin, end) of
+// its tile. Saturation is checked per block of entries: a vote on every entry costs more than
+// it saves on meshes like the EPIC mug, while dense meshes still stop early.
+// Needs `tile_words`; call in subgroup-uniform control flow.
+void multiply_transmittance(TilePixel t, uint begin, uint end,
+                            inout float prod[MAX_PIXELS_PER_LANE]) {
+  const uint BLOCK = 32u;
+  for (uint block = begin; block < end; block += BLOCK) {
+    bool saturated = true;
+    for (uint k = 0u; k < PIXELS_PER_LANE; ++k) saturated = saturated && prod[k] < SATURATED;
+    if (subgroupAll(saturated)) break;
+    uint block_end = min(block + BLOCK, end);
+    for (uint i = block; i < block_end; ++i) {
+      uint entry;
+      Triangle tri = load_list_triangle(i, entry);
+      for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
+        uint edge;
+        float s;
+        vec2 diff;
+        float d = signed_sq_distance(pixel_centre(t, k), tri, edge, s, diff);
+        if (d < pc.d_max) prod[k] *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
+      }
+    }
+  }
+}
