@@ -92,3 +92,18 @@ TEST_CASE("device requests that match nothing are errors naming the devices", "[
   CHECK(choose_device(devices, "") == 0);
   CHECK_THROWS_WITH(choose_device(devices, "1"), Contains("no compute queue"));
 }
+
+TEST_CASE("the validation layer is on in tests and its messages are caught", "[errors]") {
+  Context& ctx = test::context();
+  ctx.clear_validation_messages();
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = 0;  // invalid on purpose: size must be greater than 0
+  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  ctx.vk().vkCreateBuffer(ctx.device(), &info, nullptr, &buffer);
+  if (buffer) ctx.vk().vkDestroyBuffer(ctx.device(), buffer, nullptr);
+  auto messages = ctx.validation_messages();
+  ctx.clear_validation_messages();  // expected here; any other message fails its test case
+  REQUIRE(messages.size() == 1);
+  CHECK_THAT(messages[0], Contains("VUID-VkBufferCreateInfo-size-00912"));
+}
