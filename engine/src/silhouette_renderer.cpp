@@ -85,10 +85,8 @@ struct SilhouetteRenderer::Impl {
 
   ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
       loss_reduce, face_gradients, vertex_gradients;
-  // Raster variants (specialization constants 13, 14), made on first use.
-  std::map<std::pair<bool, bool>, std::unique_ptr<ComputePipeline>> forward_variants;
-  std::map<bool, std::unique_ptr<ComputePipeline>> backward_variants;
-  std::map<bool, std::unique_ptr<ComputePipeline>> fused_variants;
+  std::map<std::pair<std::string, std::vector<std::uint32_t>>, std::unique_ptr<ComputePipeline>>
+      variants;
   CommandStream stream;
 
   // Per-chunk buffers, grown on demand and kept.
@@ -143,38 +141,27 @@ struct SilhouetteRenderer::Impl {
     std::memcpy(vertex_pieces.mapped(), topo.vertex_pieces.data(), topo.vertex_pieces.size() * 4);
   }
 
+  // A raster shader specialised with constants 13, 14, ... (its variant flags); made on first
+  // use and kept.
+  const ComputePipeline& variant(const std::string& shader, std::uint32_t buffers,
+                                 const std::vector<std::uint32_t>& flags) {
+    auto& slot = variants[{shader, flags}];
+    if (!slot) {
+      auto constants = spec;
+      constants.insert(constants.end(), flags.begin(), flags.end());
+      slot =
+          std::make_unique<ComputePipeline>(ctx, shader, buffers, sizeof(RasterParams), constants);
+    }
+    return *slot;
+  }
   const ComputePipeline& raster_forward(bool first_pass, bool with_loss) {
-    auto& slot = forward_variants[{first_pass, with_loss}];
-    if (!slot) {
-      auto variant = spec;
-      variant.push_back(first_pass);
-      variant.push_back(with_loss);
-      slot = std::make_unique<ComputePipeline>(ctx, "raster_forward", 5, sizeof(RasterParams),
-                                               variant);
-    }
-    return *slot;
+    return variant("raster_forward", 5, {first_pass, with_loss});
   }
-
   const ComputePipeline& raster_fused(bool store_silhouette) {
-    auto& slot = fused_variants[store_silhouette];
-    if (!slot) {
-      auto variant = spec;
-      variant.push_back(store_silhouette);
-      slot = std::make_unique<ComputePipeline>(ctx, "raster_fused", 8, sizeof(RasterParams),
-                                               variant);
-    }
-    return *slot;
+    return variant("raster_fused", 8, {store_silhouette});
   }
-
   const ComputePipeline& raster_backward(bool grad_from_image) {
-    auto& slot = backward_variants[grad_from_image];
-    if (!slot) {
-      auto variant = spec;
-      variant.push_back(grad_from_image);
-      slot = std::make_unique<ComputePipeline>(ctx, "raster_backward", 8, sizeof(RasterParams),
-                                               variant);
-    }
-    return *slot;
+    return variant("raster_backward", 8, {grad_from_image});
   }
 
   // Labels in the shaders' tile order (labels.glsl): 2 bits per pixel, one word per
@@ -413,9 +400,10 @@ struct SilhouetteRenderer::Impl {
     dispatch_threads(
         bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_list},
         &p, face_slots, kThreads);
-    const Buffer& labels = buffer(
-        "labels", std::size_t(tiles) * ctx.limits().subgroup_size * 4, MemoryUse::Upload);
-    const Buffer& tile_partials = buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
+    const Buffer& labels =
+        buffer("labels", std::size_t(tiles) * ctx.limits().subgroup_size * 4, MemoryUse::Upload);
+    const Buffer& tile_partials =
+        buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
     if (job == Job::MaskLoss)
       pack_labels(all_labels.data() + first * pixels(), n, labels.as<std::uint32_t>());
     const Buffer* loss_out = nullptr;
@@ -433,7 +421,8 @@ struct SilhouetteRenderer::Impl {
     if (fused) {
       const Buffer& scale = buffer("image_scale", std::size_t(n) * 4, MemoryUse::Upload);
       for (std::uint32_t b = 0; b < n; ++b)
-        scale.as<float>()[b] = gradient_scale(all_labels.subspan((first + b) * pixels(), pixels()), kind);
+        scale.as<float>()[b] =
+            gradient_scale(all_labels.subspan((first + b) * pixels(), pixels()), kind);
       p.seg_begin = 0;
       p.seg_end = settings.max_list_pass;
       dispatch_threads(raster_fused(want_silhouettes),

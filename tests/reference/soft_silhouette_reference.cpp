@@ -84,25 +84,25 @@ Evaluation evaluate(const Scene& s, const std::vector<double>* grad_s) {
   for (int y = 0; y < s.height; ++y) {
     for (int x = 0; x < s.width; ++x) {
       const double px = x + 0.5, py = y + 0.5;
+      // Calls visit(face, geometry) for every face that counts at this pixel.
+      auto for_each_face = [&](auto&& visit) {
+        for (std::size_t f = 0; f < nf; ++f) {
+          if (!face_valid(s, p, f)) continue;
+          const Projected* q[3] = {&p[s.faces[3 * f]], &p[s.faces[3 * f + 1]],
+                                   &p[s.faces[3 * f + 2]]};
+          PairGeometry g = geometry(px, py, q);
+          if (g.d < d_max) visit(f, g);
+        }
+      };
       double prod = 1;
-      for (std::size_t f = 0; f < nf; ++f) {
-        if (!face_valid(s, p, f)) continue;
-        const Projected* q[3] = {&p[s.faces[3 * f]], &p[s.faces[3 * f + 1]],
-                                 &p[s.faces[3 * f + 2]]};
-        PairGeometry g = geometry(px, py, q);
-        if (g.d >= d_max) continue;
+      for_each_face([&](std::size_t, const PairGeometry& g) {
         prod *= 1.0 / (1.0 + std::exp(-g.d / s.sigma));
-      }
+      });
       const std::size_t pixel = std::size_t(y) * s.width + x;
       out.silhouette[pixel] = 1 - prod;
       if (!grad_s || (*grad_s)[pixel] == 0) continue;
       const double coef = -(*grad_s)[pixel] / s.sigma * prod;
-      for (std::size_t f = 0; f < nf; ++f) {
-        if (!face_valid(s, p, f)) continue;
-        const Projected* q[3] = {&p[s.faces[3 * f]], &p[s.faces[3 * f + 1]],
-                                 &p[s.faces[3 * f + 2]]};
-        PairGeometry g = geometry(px, py, q);
-        if (g.d >= d_max) continue;
+      for_each_face([&](std::size_t f, const PairGeometry& g) {
         mix(out.pattern, (pixel * nf + f) * 4 + g.edge);
         if (g.tie_edge >= 0)
           for (int e : {g.edge, g.tie_edge})
@@ -114,7 +114,7 @@ Evaluation evaluate(const Scene& s, const std::vector<double>* grad_s) {
         grad2[2 * v0 + 1] += w * g.dy * (1 - g.t);
         grad2[2 * v1] += w * g.dx * g.t;
         grad2[2 * v1 + 1] += w * g.dy * g.t;
-      }
+      });
     }
   }
   if (grad_s) {
