@@ -6,6 +6,8 @@ add_library(copvk_engine STATIC
   src/compute_pipeline.cpp
   src/command_stream.cpp
   src/silhouette_renderer.cpp
+  src/render_checks.cpp
+  src/tile_layout.cpp
   src/mesh_topology.cpp
   $<TARGET_OBJECTS:copvk_shaders>
 )

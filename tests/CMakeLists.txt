@@ -15,9 +15,12 @@ add_executable(copvk_tests
   test_dense_mesh.cpp
   test_embedding.cpp
   test_errors.cpp
+  test_tile_layout.cpp
   test_io.cpp
   test_io_data.cpp)
-target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# engine/src for unit tests of internal pieces (tile_layout.h).
+target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                               ${PROJECT_SOURCE_DIR}/engine/src)
 find_package(nlohmann_json CONFIG REQUIRED)
 target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::io Catch2::Catch2
                       nlohmann_json::nlohmann_json)

@@ -10,6 +10,8 @@
 #include "copvk/engine/compute_pipeline.h"
 #include "copvk/engine/error.h"
 #include "copvk/engine/mesh_topology.h"
+#include "render_checks.h"
+#include "tile_layout.h"
 
 namespace copvk {
 namespace {
@@ -35,36 +37,8 @@ constexpr float kCutoffProbability = 1e-4f;  // SPEC.md: outside faces below thi
 
 enum class Job { Forward, MaskLoss, GradImage };
 
-// Each invocation renders px pixels, one above the other, so that a list entry loaded once
-// serves a whole tile; 8x8 tiles measured fastest on lavapipe's 8-wide subgroups (8x4: 123,
-// 8x8: 142, 8x16: 136 images/s, mug at R = 256).
-struct TileShape {
-  std::uint32_t w, h, px;
-};
-
-TileShape tile_for_subgroup(std::uint32_t size) {
-  switch (size) {
-    case 8:
-      return {8, 8, 8};
-    case 16:
-      return {8, 8, 4};
-    case 32:
-      return {8, 4, 1};
-    case 64:
-      return {8, 8, 1};
-    case 128:
-      return {16, 8, 1};
-    default:
-      fail_device("unsupported subgroup size " + std::to_string(size));
-  }
-}
-
 std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
   return static_cast<std::uint32_t>((a + b - 1) / b);
-}
-
-std::string mib(std::uint64_t bytes) {
-  return std::to_string((bytes + (1 << 20) - 1) >> 20) + " MiB";
 }
 
 }  // namespace
@@ -73,7 +47,7 @@ struct SilhouetteRenderer::Impl {
   const Context& ctx;
   RenderSettings settings;
   std::uint32_t nv, nf;
-  TileShape tile;
+  TileLayout tile;
   std::uint32_t tiles_per_wg, tiles_x, tiles_y, k_split;
   float d_max;
   VertexIncidence topology;
@@ -98,7 +72,7 @@ struct SilhouetteRenderer::Impl {
         settings(s),
         nv(static_cast<std::uint32_t>(v.size() / 3)),
         nf(static_cast<std::uint32_t>(f.size() / 3)),
-        tile(tile_for_subgroup(c.limits().subgroup_size)),
+        tile(tile_layout(c.limits().subgroup_size)),
         tiles_per_wg(std::max<std::uint32_t>(1, 64 / c.limits().subgroup_size)),
         tiles_x(div_up(s.width, tile.w)),
         tiles_y(div_up(s.height, tile.h)),
@@ -164,27 +138,6 @@ struct SilhouetteRenderer::Impl {
     return variant("raster_backward", 8, {grad_from_image});
   }
 
-  // Labels in the shaders' tile order (labels.glsl): 2 bits per pixel, one word per
-  // (tile, lane) holding the lane's column of pixels.
-  void pack_labels(const std::uint8_t* src, std::uint32_t n_images, std::uint32_t* words) const {
-    const std::uint32_t lanes = ctx.limits().subgroup_size;
-    const std::uint32_t step = tile.h / tile.px;  // rows between a lane's pixels
-    std::memset(words, 0, std::size_t(n_images) * tiles_x * tiles_y * lanes * 4);
-    std::vector<std::uint32_t> column_word(settings.width);  // word offset of x within its row
-    for (std::uint32_t x = 0; x < settings.width; ++x)
-      column_word[x] = (x / tile.w) * lanes + x % tile.w;
-    for (std::uint32_t b = 0; b < n_images; ++b)
-      for (std::uint32_t y = 0; y < settings.height; ++y) {
-        const std::uint32_t ly = y % tile.h;
-        std::uint32_t* row = words + std::size_t((b * tiles_y + y / tile.h) * tiles_x) * lanes +
-                             (ly % step) * tile.w;
-        const std::uint32_t shift = 2 * (ly / step);
-        const std::uint8_t* in = src + (std::size_t(b) * settings.height + y) * settings.width;
-        for (std::uint32_t x = 0; x < settings.width; ++x)
-          row[column_word[x]] |= std::uint32_t(in[x]) << shift;
-      }
-  }
-
   const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
     Buffer& b = pool[name];
     if (b.size() < bytes || !b.handle()) b = Buffer(ctx, std::max<std::size_t>(bytes, 4), use);
@@ -241,24 +194,6 @@ struct SilhouetteRenderer::Impl {
         stats.gpu_ms.emplace_back(name, ms);
       else
         it->second += ms;
-    }
-  }
-
-  void check_views(std::span<const View> views) const {
-    if (views.empty()) fail_input("no views to render (B = 0)");
-    for (std::size_t b = 0; b < views.size(); ++b) {
-      const View& v = views[b];
-      for (int i = 0; i < 16; ++i)
-        if (!std::isfinite(v.T_camera_from_object[i]))
-          fail_input("view " + std::to_string(b) + ": T_camera_from_object[" + std::to_string(i) +
-                     "] is not finite");
-      if (!std::isfinite(v.scale) || v.scale <= 0)
-        fail_input("view " + std::to_string(b) + ": scale must be a positive finite number");
-      const Intrinsics& k = v.K;
-      if (!(std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0 && k.fy > 0 &&
-            std::isfinite(k.cx) && std::isfinite(k.cy)))
-        fail_input("view " + std::to_string(b) +
-                   ": intrinsics need finite fx > 0, fy > 0, cx and cy");
     }
   }
 
@@ -405,7 +340,8 @@ struct SilhouetteRenderer::Impl {
     const Buffer& tile_partials =
         buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
     if (job == Job::MaskLoss)
-      pack_labels(all_labels.data() + first * pixels(), n, labels.as<std::uint32_t>());
+      pack_labels(tile, settings.width, settings.height, all_labels.data() + first * pixels(), n,
+                  labels.as<std::uint32_t>());
     const Buffer* loss_out = nullptr;
     const Buffer* grad_out = nullptr;
     const Buffer* status = nullptr;
@@ -486,43 +422,6 @@ struct SilhouetteRenderer::Impl {
     return true;
   }
 };
-
-namespace {
-
-void check_mesh(const Context& c, std::span<const float> v, std::span<const std::uint32_t> f,
-                const RenderSettings& s) {
-  if (v.size() % 3 != 0) fail_input("mesh vertices must be xyz triples");
-  if (f.size() % 3 != 0) fail_input("mesh faces must be index triples");
-  if (v.empty()) fail_input("mesh has no vertices");
-  if (f.empty()) fail_input("mesh has no faces");
-  if (v.size() / 3 > (1u << 28) || f.size() / 3 > (1u << 28)) fail_input("mesh is too large");
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i]))
-      fail_input("mesh vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
-  const std::size_t nv = v.size() / 3;
-  for (std::size_t i = 0; i < f.size(); ++i)
-    if (f[i] >= nv)
-      fail_input("mesh face " + std::to_string(i / 3) + " uses vertex " + std::to_string(f[i]) +
-                 " but the mesh has " + std::to_string(nv) + " vertices");
-  if (s.width == 0 || s.height == 0) fail_input("render size must be at least 1x1");
-  if (!(std::isfinite(s.sigma_px) && s.sigma_px > 0)) fail_input("sigma must be a positive number");
-  if (!(std::isfinite(s.near_z) && s.near_z > 0)) fail_input("near_z must be a positive number");
-  if (s.max_list_pass == 0 || s.max_list_pass > 32768)
-    fail_input("max_list_pass must be between 1 and 32768");
-  if (s.max_chunk_images == 0) fail_input("max_chunk_images must be at least 1");
-  const std::uint64_t image_bytes = std::uint64_t(s.width) * s.height * 4;
-  const std::uint64_t limit = c.limits().max_storage_buffer_range;
-  if (image_bytes > limit || std::uint64_t(s.width) * s.height > (1u << 30))
-    fail_input("render size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
-               " needs " + mib(image_bytes) +
-               " per image, more than this device's largest "
-               "storage buffer (" +
-               mib(limit) + ")");
-  if (std::uint64_t(f.size() / 3) * 32 > limit)
-    fail_input("mesh has too many faces for one image's buffers on this device");
-}
-
-}  // namespace
 
 SilhouetteRenderer::SilhouetteRenderer(const Context& context, std::span<const float> vertices,
                                        std::span<const std::uint32_t> faces,
