@@ -106,13 +106,15 @@ struct SilhouetteRenderer::Impl {
       std::copy_n(f.data() + 3 * i, 3, out);
       out[3] = 0;
     }
-    const VertexIncidence& topo = topology;
-    pieces = Buffer(c, topo.pieces.size() * 16, MemoryUse::Upload);
-    std::memcpy(pieces.mapped(), topo.pieces.data(), topo.pieces.size() * 16);
-    incidence = Buffer(c, topo.incidence.size() * 4, MemoryUse::Upload);
-    std::memcpy(incidence.mapped(), topo.incidence.data(), topo.incidence.size() * 4);
-    vertex_pieces = Buffer(c, topo.vertex_pieces.size() * 4, MemoryUse::Upload);
-    std::memcpy(vertex_pieces.mapped(), topo.vertex_pieces.data(), topo.vertex_pieces.size() * 4);
+    pieces = upload(topology.pieces.data(), topology.pieces.size() * 16);
+    incidence = upload(topology.incidence.data(), topology.incidence.size() * 4);
+    vertex_pieces = upload(topology.vertex_pieces.data(), topology.vertex_pieces.size() * 4);
+  }
+
+  Buffer upload(const void* data, std::size_t bytes) const {
+    Buffer b(ctx, bytes, MemoryUse::Upload);
+    std::memcpy(b.mapped(), data, bytes);
+    return b;
   }
 
   // A raster shader specialised with constants 13, 14, ... (its variant flags); made on first
@@ -335,8 +337,7 @@ struct SilhouetteRenderer::Impl {
     dispatch_threads(
         bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_list},
         &p, face_slots, kThreads);
-    const Buffer& labels =
-        buffer("labels", std::size_t(tiles) * ctx.limits().subgroup_size * 4, MemoryUse::Upload);
+    const Buffer& labels = buffer("labels", std::size_t(tiles) * tile.lanes * 4, MemoryUse::Upload);
     const Buffer& tile_partials =
         buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
     if (job == Job::MaskLoss)
