@@ -42,9 +42,9 @@ TEST_CASE("mask-loss gradients match the reference", "[backward]") {
   std::uint32_t seed = 10;
   // Long list passes take the fused forward+backward pass; 4-entry passes the separate ones.
   for (const Case& c : cases) {
-    for (auto [kind, pass_length] : {std::pair{MaskLossKind::Normalized, 16384u},
-                                     std::pair{MaskLossKind::SumOfSquares, 16384u},
-                                     std::pair{MaskLossKind::Normalized, 4u}}) {
+    for (auto [kind, pass_length] :
+         {std::pair{MaskLossKind::Normalized, 16384u},
+          std::pair{MaskLossKind::SumOfSquares, 16384u}, std::pair{MaskLossKind::Normalized, 4u}}) {
       RenderSettings s;
       s.width = c.width;
       s.height = c.height;
@@ -73,14 +73,14 @@ TEST_CASE("mask-loss gradients match the reference", "[backward]") {
                                      labels.begin() + std::size_t(b + 1) * c.width * c.height);
         auto ref = reference::mask_loss(scenes[b], lb, kind);
         INFO("view " << b << " loss " << ref.loss << " kind " << int(kind) << " pass length "
-                      << pass_length);
+                     << pass_length);
         REQUIRE(ref.loss > 0);
         REQUIRE(max_abs(ref.grad_camera) > 0);
         CHECK(std::abs(gpu.loss[b] - ref.loss) <= 1e-4 * std::max(1.0, std::abs(ref.loss)));
         double worst = 0;  // the silhouettes kept by the loss call are the forward's
         for (std::size_t i = 0; i < ref.silhouette.size(); ++i)
-          worst = std::max(worst, std::abs(gpu.silhouettes[b * ref.silhouette.size() + i] -
-                                           ref.silhouette[i]));
+          worst = std::max(
+              worst, std::abs(gpu.silhouettes[b * ref.silhouette.size() + i] - ref.silhouette[i]));
         CHECK(worst <= 1e-4);
         CHECK(relative_error(gpu.grad_vertices.data() + std::size_t(b) * c.mesh.vertex_count() * 3,
                              ref.grad_camera) <= 1e-3);

@@ -101,3 +101,42 @@ TEST_CASE("a batch of 512 views splits into chunks and matches single-view rende
     worst = std::max(worst, std::abs(double(batch[511u * 24 * 20 + i]) - ref.silhouette[i]));
   CHECK(worst <= 1e-4);
 }
+
+TEST_CASE("partly visible meshes, faces across the near plane and degenerate faces", "[forward]") {
+  test::Mesh mesh = test::two_boxes();
+  // Degenerate faces: a repeated vertex (a zero-length edge, zero area) and a collinear triple.
+  mesh.faces.insert(mesh.faces.end(), {0, 0, 7, 1, 2, 1});
+  const std::uint32_t n = static_cast<std::uint32_t>(mesh.vertex_count());
+  mesh.vertices.insert(mesh.vertices.end(),
+                       {-0.9f, 0.0f, 0.0f, -0.6f, 0.3f, 0.0f, -0.3f, 0.6f, 0.0f});
+  mesh.faces.insert(mesh.faces.end(), {n, n + 1, n + 2});
+  const int W = 40, H = 36;
+  for (float sigma : {1.64f, 0.3f}) {
+    RenderSettings s;
+    s.width = W;
+    s.height = H;
+    s.sigma_px = sigma;
+    SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, s);
+    View cut, edge;
+    // The camera sits inside the boxes' depth range: faces with a vertex nearer than 0.01 m
+    // are skipped, the rest still render.
+    cut.T_camera_from_object = {1, 0, 0, 0.1f, 0, 1, 0, 0, 0, 0, 1, 0.3f, 0, 0, 0, 1};
+    cut.K = {30, 30, 20, 18};
+    // Object centred on the image's corner: three quarters of it fall outside.
+    edge.T_camera_from_object = {0.8f, -0.6f, 0, 0, 0.6f, 0.8f, 0, 0, 0, 0, 1, 3.0f, 0, 0, 0, 1};
+    edge.K = {40, 40, 0, 0};
+    std::vector<View> views = {cut, edge};
+    auto gpu = renderer.render(views);
+    for (int b = 0; b < 2; ++b) {
+      auto ref = reference::silhouette(test::reference_scene(mesh, views[b], W, H, sigma));
+      double worst = 0, covered = 0;
+      for (int i = 0; i < W * H; ++i) {
+        worst = std::max(worst, std::abs(double(gpu[b * W * H + i]) - ref.silhouette[i]));
+        covered += ref.silhouette[i];
+      }
+      INFO("view " << b << " sigma " << sigma);
+      CHECK(covered > 20);
+      CHECK(worst <= 1e-4);
+    }
+  }
+}
