@@ -23,8 +23,8 @@ layout(push_constant) uniform RasterParams {
   uint mode;
 } pc;
 
-const uint MODE_LOSS_NORMALIZED = 0u;  // E_mask of SPEC.md
-const uint MODE_LOSS_SUM_SQUARES = 1u; // plain sum over pixels of (keep*S - ref)^2
+// mask_loss_reduce: mode 0 is E_mask of SPEC.md, mode 1 the plain sum of (keep*S - ref)^2.
+const uint MODE_LOSS_NORMALIZED = 0u;
 
 // Linear invocation index over a 2D grid of workgroups (the grid is 2D only to respect the
 // device's per-dimension workgroup-count limit).

@@ -44,9 +44,7 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
                                           &size_control};
   VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES,
                                               &driver};
-  VkPhysicalDeviceMaintenance3Properties maintenance3{
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES, &subgroup};
-  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &maintenance3};
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
   VkPhysicalDeviceProperties basic{};
   vk.vkGetPhysicalDeviceProperties(pd, &basic);
   const bool vulkan12 = basic.apiVersion >= VK_API_VERSION_1_2;
@@ -56,7 +54,10 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
   } else if (basic.apiVersion < VK_API_VERSION_1_3) {
     driver.pNext = nullptr;
   }
-  vk.vkGetPhysicalDeviceProperties2(pd, &props);
+  if (basic.apiVersion >= VK_API_VERSION_1_1)
+    vk.vkGetPhysicalDeviceProperties2(pd, &props);
+  else
+    props.properties = basic;  // unusable (Vulkan 1.1 needed); still listed by its name
 
   DeviceInfo& info = facts.info;
   info.index = index;
@@ -68,10 +69,8 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
 
   DeviceLimits& limits = facts.limits;
   limits.max_storage_buffer_range = props.properties.limits.maxStorageBufferRange;
-  limits.max_allocation_size = maintenance3.maxMemoryAllocationSize;
   for (int i = 0; i < 3; ++i)
     limits.max_workgroup_count[i] = props.properties.limits.maxComputeWorkGroupCount[i];
-  limits.max_workgroup_invocations = props.properties.limits.maxComputeWorkGroupInvocations;
   limits.subgroup_size = subgroup.subgroupSize;
   facts.variable_subgroup_size = basic.apiVersion >= VK_API_VERSION_1_3 &&
                                  size_control.minSubgroupSize != size_control.maxSubgroupSize;

@@ -33,9 +33,7 @@ struct BorrowedVulkan {
 
 struct DeviceLimits {
   std::uint64_t max_storage_buffer_range = 0;
-  std::uint64_t max_allocation_size = 0;
   std::uint32_t max_workgroup_count[3] = {0, 0, 0};
-  std::uint32_t max_workgroup_invocations = 0;
   std::uint32_t subgroup_size = 0;
   float timestamp_period_ns = 0;  // 0 when the queue has no timestamps
   // The device varies its subgroup size and copvk enabled size control: pipelines then ask for
