@@ -19,12 +19,6 @@ struct RenderOptions {
   float sigma = 1.64f;
 };
 
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 // Object mask -> labels: any non-zero channel marks the object.
 std::vector<std::uint8_t> target_labels(const std::string& path, std::uint32_t w, std::uint32_t h) {
   io::Image image = io::read_image(path);
@@ -40,8 +34,7 @@ std::vector<std::uint8_t> target_labels(const std::string& path, std::uint32_t w
 }
 
 void run_render(const RenderOptions& o) {
-  const std::string ext = lower_extension(o.out);
-  if (ext != ".png" && ext != ".exr" && ext != ".tif" && ext != ".tiff")
+  if (!io::can_write_gray_image(o.out))
     fail_input("--out " + o.out + ": expected a .png, .exr, .tif or .tiff file");
   if (!o.grad.empty() && o.target.empty()) fail_input("--grad needs --target MASK.png");
   const auto k = parse_numbers(o.intrinsics, 4, "--K");

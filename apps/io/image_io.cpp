@@ -83,11 +83,16 @@ Image read_image(const fs::path& path) {
   return image;
 }
 
+bool can_write_gray_image(const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff";
+}
+
 void write_gray_image(const fs::path& path, int width, int height,
                       const std::vector<float>& values) {
   const std::string ext = lower_extension(path);
   const bool png = ext == ".png";
-  if (!png && ext != ".exr" && ext != ".tif" && ext != ".tiff") {
+  if (!can_write_gray_image(path)) {
     fail_file(path, "unsupported image format '" + ext +
                         "' for writing (expected .png, .exr, .tif or .tiff)");
   }

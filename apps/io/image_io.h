@@ -18,6 +18,9 @@ Image read_image(const std::filesystem::path& path);
 // Writes a one-channel image, format chosen by extension: .png as 8-bit (values clamped to
 // [0, 1] and rounded), .exr, .tif or .tiff as 32-bit float. `values` holds width * height
 // values, row-major. The write is atomic (temporary file + rename).
+// Whether write_gray_image can write this file name (.png, .exr, .tif or .tiff).
+bool can_write_gray_image(const std::filesystem::path& path);
+
 void write_gray_image(const std::filesystem::path& path, int width, int height,
                       const std::vector<float>& values);
 
