@@ -126,7 +126,7 @@ VkInstance make_instance(const GlobalFunctions& g, bool validation,
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "copvk";
   app.pEngineName = "copvk";
-  app.apiVersion = VK_API_VERSION_1_2;
+  app.apiVersion = VK_API_VERSION_1_3;  // subgroup size control is core 1.3; devices cap it
   std::vector<const char*> layers;
   std::vector<const char*> extensions;
   if (validation) {
