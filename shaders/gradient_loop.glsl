@@ -1,7 +1,7 @@
 // For list entries [begin, end) of the tile: dL/dd_f = coef * p_f at each pixel, chained to
 // the two vertices of the nearest edge, summed over the tile with subgroupAdd and stored once
 // per entry (face-major): no atomics, and the sum does not depend on scheduling.
-// Needs `tile_words` and `entry_grad`; call in subgroup-uniform control flow.
+// Needs `tile_texels` and `entry_grad`; call in subgroup-uniform control flow.
 void store_entry_gradients(TilePixel t, uint begin, uint end, float coef[MAX_PIXELS_PER_LANE]) {
   for (uint i = begin; i < end; ++i) {
     uint e;

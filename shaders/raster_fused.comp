@@ -13,7 +13,7 @@
 #include "tiles.glsl"
 #include "tile_pixel.glsl"
 layout(std430, binding = 0) readonly buffer TileOffset { uint tile_offset[]; };
-layout(std430, binding = 1) readonly buffer TileList { float tile_words[]; };
+layout(binding = 1) uniform samplerBuffer tile_texels;
 layout(std430, binding = 2) writeonly buffer Transmit { float transmit[]; };
 layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
 layout(std430, binding = 4) writeonly buffer TilePartials { vec2 tile_partials[]; };

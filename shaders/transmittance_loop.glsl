@@ -1,7 +1,7 @@
 // Multiplies each of the invocation's pixels' 1 - S by 1 - p_f for list entries [begin, end) of
 // its tile. Saturation is checked per block of entries: a vote on every entry costs more than
 // it saves on meshes like the EPIC mug, while dense meshes still stop early.
-// Needs `tile_words`; call in subgroup-uniform control flow.
+// Needs `tile_texels`; call in subgroup-uniform control flow.
 void multiply_transmittance(TilePixel t, uint begin, uint end,
                             inout float prod[MAX_PIXELS_PER_LANE]) {
   const uint BLOCK = 32u;

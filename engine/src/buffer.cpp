@@ -16,8 +16,8 @@ Buffer::Buffer(const Context& context, std::size_t bytes, MemoryUse use)
                 " MiB storage buffer limit");
   VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   info.size = bytes;
-  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-               VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   check_vk(vk.vkCreateBuffer(context.device(), &info, nullptr, &buffer_), "vkCreateBuffer");
 
@@ -46,6 +46,18 @@ Buffer::Buffer(const Context& context, std::size_t bytes, MemoryUse use)
 
 Buffer::~Buffer() { release(); }
 
+VkBufferView Buffer::texel_view() const {
+  if (!texel_view_) {
+    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    info.buffer = buffer_;
+    info.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+    info.range = VK_WHOLE_SIZE;
+    check_vk(context_->vk().vkCreateBufferView(context_->device(), &info, nullptr, &texel_view_),
+             "vkCreateBufferView");
+  }
+  return texel_view_;
+}
+
 Buffer::Buffer(Buffer&& other) noexcept { *this = std::move(other); }
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
@@ -56,6 +68,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     bytes_ = std::exchange(other.bytes_, 0);
     mapped_ = std::exchange(other.mapped_, nullptr);
+    texel_view_ = std::exchange(other.texel_view_, VK_NULL_HANDLE);
   }
   return *this;
 }
@@ -63,6 +76,8 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 void Buffer::release() {
   if (!context_) return;
   const auto& vk = context_->vk();
+  if (texel_view_) vk.vkDestroyBufferView(context_->device(), texel_view_, nullptr);
+  texel_view_ = VK_NULL_HANDLE;
   if (buffer_) vk.vkDestroyBuffer(context_->device(), buffer_, nullptr);
   if (memory_) vk.vkFreeMemory(context_->device(), memory_, nullptr);  // unmaps too
   buffer_ = VK_NULL_HANDLE;

@@ -59,11 +59,13 @@ VkDescriptorSet CommandStream::allocate_set(VkDescriptorSetLayout layout) {
     if (pools_used_ == 0 || pools_used_ > pools_.size()) {
       if (pools_used_ == 0) pools_used_ = 1;
       if (pools_used_ > pools_.size()) {
-        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSetsPerPool * kBuffersPerSet};
+        VkDescriptorPoolSize sizes[2] = {
+            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSetsPerPool * kBuffersPerSet},
+            {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kSetsPerPool * kBuffersPerSet}};
         VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         info.maxSets = kSetsPerPool;
-        info.poolSizeCount = 1;
-        info.pPoolSizes = &size;
+        info.poolSizeCount = 2;
+        info.pPoolSizes = sizes;
         VkDescriptorPool pool = VK_NULL_HANDLE;
         check_vk(vk.vkCreateDescriptorPool(context_.device(), &info, nullptr, &pool),
                  "vkCreateDescriptorPool");
@@ -110,17 +112,27 @@ void CommandStream::dispatch(const ComputePipeline& pipeline,
     fail_device("internal: " + pipeline.name() + " dispatch exceeds the device's workgroup count");
   VkDescriptorSet set = allocate_set(pipeline.set_layout());
   std::vector<VkDescriptorBufferInfo> infos;
+  std::vector<VkBufferView> views;
   std::vector<VkWriteDescriptorSet> writes;
   infos.reserve(buffers.size());
-  for (const Buffer* b : buffers) infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
-  for (std::uint32_t i = 0; i < infos.size(); ++i) {
+  views.reserve(buffers.size());
+  std::uint32_t i = 0;
+  for (const Buffer* b : buffers) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set;
     w.dstBinding = i;
     w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    w.pBufferInfo = &infos[i];
+    if (pipeline.texel_bindings() & (1u << i)) {
+      w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+      views.push_back(b->texel_view());
+      w.pTexelBufferView = &views.back();
+    } else {
+      w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
+      w.pBufferInfo = &infos.back();
+    }
     writes.push_back(w);
+    ++i;
   }
   vk.vkUpdateDescriptorSets(context_.device(), static_cast<std::uint32_t>(writes.size()),
                             writes.data(), 0, nullptr);

@@ -7,11 +7,13 @@ namespace copvk {
 
 ComputePipeline::ComputePipeline(const Context& context, const std::string& shader_name,
                                  std::uint32_t storage_buffers, std::uint32_t push_constant_bytes,
-                                 const std::vector<std::uint32_t>& specialization)
+                                 const std::vector<std::uint32_t>& specialization,
+                                 std::uint32_t texel_bindings)
     : context_(context),
       name_(shader_name),
       storage_buffers_(storage_buffers),
-      push_bytes_(push_constant_bytes) {
+      push_bytes_(push_constant_bytes),
+      texel_bindings_(texel_bindings) {
   const auto& vk = context.vk();
   const VkDevice device = context.device();
   const auto words = shaders::spirv(shader_name);
@@ -19,7 +21,9 @@ ComputePipeline::ComputePipeline(const Context& context, const std::string& shad
   std::vector<VkDescriptorSetLayoutBinding> bindings(storage_buffers);
   for (std::uint32_t i = 0; i < storage_buffers; ++i) {
     bindings[i].binding = i;
-    bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[i].descriptorType = texel_bindings & (1u << i)
+                                     ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                                     : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     bindings[i].descriptorCount = 1;
     bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }

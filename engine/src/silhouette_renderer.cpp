@@ -117,16 +117,16 @@ struct SilhouetteRenderer::Impl {
     return b;
   }
 
-  // A raster shader specialised with constants 13, 14, ... (its variant flags); made on first
-  // use and kept.
+  // A raster shader specialised with constants 13, 14, ... (its variant flags), binding 1 (the
+  // tile lists) read as texels; made on first use and kept.
   const ComputePipeline& variant(const std::string& shader, std::uint32_t buffers,
                                  const std::vector<std::uint32_t>& flags) {
     auto& slot = variants[{shader, flags}];
     if (!slot) {
       auto constants = spec;
       constants.insert(constants.end(), flags.begin(), flags.end());
-      slot =
-          std::make_unique<ComputePipeline>(ctx, shader, buffers, sizeof(RasterParams), constants);
+      slot = std::make_unique<ComputePipeline>(ctx, shader, buffers, sizeof(RasterParams),
+                                               constants, 1u << 1);
     }
     return *slot;
   }
@@ -318,7 +318,10 @@ struct SilhouetteRenderer::Impl {
     const std::uint32_t* totals = results.as<std::uint32_t>();
     const std::size_t entries = totals[0];
     const std::size_t max_list = totals[3];
-    if (entries * 32 > ctx.limits().max_storage_buffer_range) return false;
+    // Entries live in storage buffers (32 bytes each) read as two rgba32f texels.
+    if (entries * 32 > ctx.limits().max_storage_buffer_range ||
+        entries * 2 > ctx.limits().max_texel_buffer_elements)
+      return false;
     stats.list_entries += entries;
     stats.max_tile_list = std::max(stats.max_tile_list, max_list);
 

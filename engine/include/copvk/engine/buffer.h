@@ -12,8 +12,8 @@ enum class MemoryUse {
   Readback,  // written by shaders, read by the host
 };
 
-// A storage buffer with its own memory, always owned by copvk. Upload and Readback buffers stay
-// mapped for their whole life.
+// A storage buffer with its own memory, always owned by copvk, which can also be read as a
+// uniform texel buffer. Upload and Readback buffers stay mapped for their whole life.
 class Buffer {
  public:
   Buffer() = default;
@@ -27,6 +27,8 @@ class Buffer {
   VkBuffer handle() const { return buffer_; }
   std::size_t size() const { return bytes_; }
   void* mapped() const { return mapped_; }
+  // The buffer as rgba32f texels (uniform texel buffer view), made on first use.
+  VkBufferView texel_view() const;
   template <class T>
   T* as() const {
     return static_cast<T*>(mapped_);
@@ -40,6 +42,7 @@ class Buffer {
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   std::size_t bytes_ = 0;
   void* mapped_ = nullptr;
+  mutable VkBufferView texel_view_ = VK_NULL_HANDLE;
 };
 
 }  // namespace copvk

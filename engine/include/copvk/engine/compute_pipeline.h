@@ -14,7 +14,8 @@ class ComputePipeline {
  public:
   ComputePipeline(const Context& context, const std::string& shader_name,
                   std::uint32_t storage_buffers, std::uint32_t push_constant_bytes,
-                  const std::vector<std::uint32_t>& specialization = {});
+                  const std::vector<std::uint32_t>& specialization = {},
+                  std::uint32_t texel_bindings = 0);
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -23,6 +24,8 @@ class ComputePipeline {
   VkPipelineLayout layout() const { return layout_; }
   VkDescriptorSetLayout set_layout() const { return set_layout_; }
   std::uint32_t storage_buffers() const { return storage_buffers_; }
+  // Bit i set: binding i is a uniform texel buffer (rgba32f) instead of a storage buffer.
+  std::uint32_t texel_bindings() const { return texel_bindings_; }
   std::uint32_t push_constant_bytes() const { return push_bytes_; }
   const std::string& name() const { return name_; }
 
@@ -33,6 +36,7 @@ class ComputePipeline {
   std::string name_;
   std::uint32_t storage_buffers_;
   std::uint32_t push_bytes_;
+  std::uint32_t texel_bindings_;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;

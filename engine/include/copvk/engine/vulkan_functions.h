@@ -34,6 +34,8 @@ namespace copvk {
   X(vkGetDeviceQueue)              \
   X(vkCreateBuffer)                \
   X(vkDestroyBuffer)               \
+  X(vkCreateBufferView)            \
+  X(vkDestroyBufferView)           \
   X(vkGetBufferMemoryRequirements) \
   X(vkAllocateMemory)              \
   X(vkFreeMemory)                  \
