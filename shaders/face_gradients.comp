@@ -4,7 +4,7 @@
 #include "raster_params.glsl"
 layout(local_size_x = 256) in;
 layout(std430, binding = 0) readonly buffer EntryOffset { uint entry_offset[]; };
-layout(std430, binding = 1) readonly buffer EntryGrad { vec2 entry_grad[]; };
+layout(binding = 1) uniform samplerBuffer entry_grad;  // 2 texels per entry (gradient_loop.glsl)
 layout(std430, binding = 2) writeonly buffer FaceGrad { vec2 face_grad[]; };
 
 void main() {
@@ -12,9 +12,10 @@ void main() {
   if (id >= pc.n_images * N_FACES * K_SPLIT) return;
   vec2 ga = vec2(0.0), gb = vec2(0.0), gc = vec2(0.0);
   for (uint e = entry_offset[id]; e < entry_offset[id + 1u]; ++e) {
-    ga += entry_grad[3u * e];
-    gb += entry_grad[3u * e + 1u];
-    gc += entry_grad[3u * e + 2u];
+    vec4 ab = texelFetch(entry_grad, int(2u * e));
+    ga += ab.xy;
+    gb += ab.zw;
+    gc += texelFetch(entry_grad, int(2u * e + 1u)).xy;
   }
   face_grad[3u * id] = ga;
   face_grad[3u * id + 1u] = gb;

@@ -1,6 +1,7 @@
 // For list entries [begin, end) of the tile: dL/dd_f = coef * p_f at each pixel, chained to
 // the two vertices of the nearest edge, summed over the tile with subgroupAdd and stored once
-// per entry (face-major): no atomics, and the sum does not depend on scheduling.
+// per entry (face-major, 8 floats = two rgba32f texels for face_gradients: A, B, C, 2 unused):
+// no atomics, and the sum does not depend on scheduling.
 // Needs `tile_texels` and `entry_grad`; call in subgroup-uniform control flow.
 void store_entry_gradients(TilePixel t, uint begin, uint end, float coef[MAX_PIXELS_PER_LANE]) {
   for (uint i = begin; i < end; ++i) {
@@ -29,7 +30,7 @@ void store_entry_gradients(TilePixel t, uint begin, uint end, float coef[MAX_PIX
     uint lane = gl_SubgroupInvocationID;
     float mine = lane == 0u ? ga.x : lane == 1u ? ga.y : lane == 2u ? gb.x
                : lane == 3u ? gb.y : lane == 4u ? gc.x : gc.y;
-    if (lane < 6u) entry_grad[6u * e + lane] = mine;
+    if (lane < 6u) entry_grad[8u * e + lane] = mine;
   }
 }
 

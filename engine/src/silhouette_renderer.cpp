@@ -91,7 +91,7 @@ struct SilhouetteRenderer::Impl {
         scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
         scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
         loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec),
-        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec),
+        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec, 1u << 1),
         vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
@@ -352,7 +352,7 @@ struct SilhouetteRenderer::Impl {
     const Buffer* entry_grad = nullptr;
     if (job != Job::Forward) {
       loss_out = &buffer("image_loss", std::size_t(n) * 16, MemoryUse::Readback);
-      entry_grad = &buffer("entry_grad", entries * 24, MemoryUse::Device);
+      entry_grad = &buffer("entry_grad", entries * 32, MemoryUse::Device);
       grad_out = &buffer("vertex_grad", std::size_t(n) * nv * 16, MemoryUse::Readback);
       status = &buffer("status", 16, MemoryUse::Readback);
       std::memset(status->mapped(), 0, 16);
