@@ -7,8 +7,10 @@
 #include "tiles.glsl"
 #include "binning.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 0) readonly buffer FaceData { vec4 face_data[]; };
-layout(std430, binding = 1) readonly buffer FaceRect { uvec4 face_rect[]; };
+layout(binding = 0) uniform samplerBuffer face_data_texels;
+vec4 face_data(uint i) { return texelFetch(face_data_texels, int(i)); }
+layout(binding = 1) uniform usamplerBuffer face_rect_texels;
+uvec4 face_rect(uint i) { return texelFetch(face_rect_texels, int(i)); }
 layout(std430, binding = 2) buffer TileCount { uint tile_count[]; };
 layout(std430, binding = 3) writeonly buffer EntryCount { uint entry_count[]; };
 
@@ -17,8 +19,8 @@ void main() {
   if (id >= pc.n_images * N_FACES * K_SPLIT) return;
   uint face = id / K_SPLIT, k = id % K_SPLIT;
   uint b = face / N_FACES;
-  uvec4 rect = face_rect[face];
-  vec4 t0 = face_data[2u * face], t1 = face_data[2u * face + 1u];
+  uvec4 rect = face_rect(face);
+  vec4 t0 = face_data(2u * face), t1 = face_data(2u * face + 1u);
   Triangle tri = unpack_triangle(t0, t1);
   uint tiles_per_image = TILES_X * TILES_Y;
   uint n = 0u;

@@ -8,11 +8,15 @@
 #include "tiles.glsl"
 #include "binning.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 0) readonly buffer FaceData { vec4 face_data[]; };
-layout(std430, binding = 1) readonly buffer FaceRect { uvec4 face_rect[]; };
-layout(std430, binding = 2) readonly buffer TileOffset { uint tile_offset[]; };
+layout(binding = 0) uniform samplerBuffer face_data_texels;
+vec4 face_data(uint i) { return texelFetch(face_data_texels, int(i)); }
+layout(binding = 1) uniform usamplerBuffer face_rect_texels;
+uvec4 face_rect(uint i) { return texelFetch(face_rect_texels, int(i)); }
+layout(binding = 2) uniform usamplerBuffer tile_offset_texels;
+uint tile_offset(uint i) { return texelFetch(tile_offset_texels, int(i)).x; }
 layout(std430, binding = 3) buffer TileCursor { uint tile_cursor[]; };
-layout(std430, binding = 4) readonly buffer EntryOffset { uint entry_offset[]; };
+layout(binding = 4) uniform usamplerBuffer entry_offset_texels;
+uint entry_offset(uint i) { return texelFetch(entry_offset_texels, int(i)).x; }
 layout(std430, binding = 5) writeonly buffer TileList { vec4 tile_list[]; };
 
 void main() {
@@ -20,15 +24,15 @@ void main() {
   if (id >= pc.n_images * N_FACES * K_SPLIT) return;
   uint face = id / K_SPLIT, k = id % K_SPLIT;
   uint b = face / N_FACES;
-  uvec4 rect = face_rect[face];
-  vec4 t0 = face_data[2u * face], t1 = face_data[2u * face + 1u];
+  uvec4 rect = face_rect(face);
+  vec4 t0 = face_data(2u * face), t1 = face_data(2u * face + 1u);
   Triangle tri = unpack_triangle(t0, t1);
   uint tiles_per_image = TILES_X * TILES_Y;
-  uint e = entry_offset[id];
+  uint e = entry_offset(id);
   FOR_EACH_TOUCHED_TILE(rect, tri, k, {
     uint tile = b * tiles_per_image + ty * TILES_X + tx;
     uint slot = atomicAdd(tile_cursor[tile], 1u);
-    uint position = tile_offset[tile] + slot;
+    uint position = tile_offset(tile) + slot;
     tile_list[2u * position] = t0;
     tile_list[2u * position + 1u] = vec4(t1.xyz, uintBitsToFloat(e));
     ++e;

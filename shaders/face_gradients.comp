@@ -3,7 +3,8 @@
 // Per (image, face, k): sums the screen-space vertex gradients of the face's list entries.
 #include "raster_params.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 0) readonly buffer EntryOffset { uint entry_offset[]; };
+layout(binding = 0) uniform usamplerBuffer entry_offset_texels;
+uint entry_offset(uint i) { return texelFetch(entry_offset_texels, int(i)).x; }
 layout(binding = 1) uniform samplerBuffer entry_grad;  // 2 texels per entry (gradient_loop.glsl)
 layout(std430, binding = 2) writeonly buffer FaceGrad { vec2 face_grad[]; };
 
@@ -11,7 +12,7 @@ void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
   if (id >= pc.n_images * N_FACES * K_SPLIT) return;
   vec2 ga = vec2(0.0), gb = vec2(0.0), gc = vec2(0.0);
-  for (uint e = entry_offset[id]; e < entry_offset[id + 1u]; ++e) {
+  for (uint e = entry_offset(id); e < entry_offset(id + 1u); ++e) {
     vec4 ab = texelFetch(entry_grad, int(2u * e));
     ga += ab.xy;
     gb += ab.zw;

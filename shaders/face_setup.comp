@@ -6,8 +6,10 @@
 #include "triangle.glsl"
 #include "tiles.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 0) readonly buffer Faces { uvec4 faces[]; };
-layout(std430, binding = 1) readonly buffer Projected { vec4 projected[]; };
+layout(binding = 0) uniform usamplerBuffer faces_texels;
+uvec4 faces(uint i) { return texelFetch(faces_texels, int(i)); }
+layout(binding = 1) uniform samplerBuffer projected_texels;
+vec4 projected(uint i) { return texelFetch(projected_texels, int(i)); }
 layout(std430, binding = 2) writeonly buffer FaceData { vec4 face_data[]; };
 layout(std430, binding = 3) writeonly buffer FaceRect { uvec4 face_rect[]; };
 
@@ -17,10 +19,10 @@ void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
   if (id >= pc.n_images * N_FACES) return;
   uint b = id / N_FACES;
-  uvec4 f = faces[id % N_FACES];
-  vec4 pa = projected[b * N_VERTICES + f.x];
-  vec4 pb = projected[b * N_VERTICES + f.y];
-  vec4 pcv = projected[b * N_VERTICES + f.z];
+  uvec4 f = faces(id % N_FACES);
+  vec4 pa = projected(b * N_VERTICES + f.x);
+  vec4 pb = projected(b * N_VERTICES + f.y);
+  vec4 pcv = projected(b * N_VERTICES + f.z);
   if (min(pa.z, min(pb.z, pcv.z)) < pc.near_z) {
     face_data[2u * id + 1u] = vec4(0.0);
     face_rect[id] = EMPTY_RECT;

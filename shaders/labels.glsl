@@ -4,7 +4,7 @@
 const uint LABEL_OBJECT = 1u;
 const uint LABEL_IGNORED = 2u;
 uint lane_labels(TilePixel t) {
-  return labels[t.tile * gl_SubgroupSize + gl_SubgroupInvocationID];
+  return labels(t.tile * gl_SubgroupSize + gl_SubgroupInvocationID);
 }
 uint label_of(uint lane_word, uint k) { return (lane_word >> (2u * k)) & 3u; }
 

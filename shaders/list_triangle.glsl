@@ -14,8 +14,8 @@ Triangle load_list_triangle(uint i, out uint entry) {
 
 // The tile's list entries for this pass.
 void list_range(TilePixel t, out uint begin, out uint end) {
-  uint list_begin = tile_offset[t.tile];
-  uint list_end = tile_offset[t.tile + 1u];
+  uint list_begin = tile_offset(t.tile);
+  uint list_end = tile_offset(t.tile + 1u);
   begin = min(list_begin + pc.seg_begin, list_end);
   end = min(list_begin + pc.seg_end, list_end);
 }

@@ -4,7 +4,8 @@
 // or the plain sum of squares; also dE/dS's scale: dE/dS_p = scale * keep * (keep * S_p - ref_p).
 #include "raster_params.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 0) readonly buffer TilePartials { vec2 tile_partials[]; };
+layout(binding = 0) uniform samplerBuffer tile_partials_texels;
+vec2 tile_partials(uint i) { return texelFetch(tile_partials_texels, int(i)).xy; }
 layout(std430, binding = 1) writeonly buffer ImageLoss { vec4 image_loss[]; };
 shared vec2 partial[256];
 
@@ -14,7 +15,7 @@ void main() {
   uint lid = gl_LocalInvocationID.x;
   uint tiles_per_image = TILES_X * TILES_Y;
   vec2 sum = vec2(0.0);
-  for (uint i = lid; i < tiles_per_image; i += 256u) sum += tile_partials[b * tiles_per_image + i];
+  for (uint i = lid; i < tiles_per_image; i += 256u) sum += tile_partials(b * tiles_per_image + i);
   partial[lid] = sum;
   barrier();
   for (uint step = 128u; step > 0u; step >>= 1u) {

@@ -4,17 +4,19 @@
 #include "raster_params.glsl"
 #include "views.glsl"
 layout(local_size_x = 256) in;
-layout(std430, binding = 0) readonly buffer Vertices { vec4 vertices[]; };
-layout(std430, binding = 1) readonly buffer Views { View views[]; };
+layout(binding = 0) uniform samplerBuffer vertices_texels;
+vec4 vertices(uint i) { return texelFetch(vertices_texels, int(i)); }
+layout(binding = 1) uniform samplerBuffer view_texels;
 layout(std430, binding = 2) writeonly buffer Projected { vec4 projected[]; };
 
 void main() {
   uint id = linear_workgroup() * 256u + gl_LocalInvocationID.x;
   if (id >= pc.n_images * N_VERTICES) return;
   uint b = id / N_VERTICES;
-  vec4 v = vec4(vertices[id % N_VERTICES].xyz * views[b].scale.x, 1.0);
-  vec3 cam = vec3(dot(views[b].rows[0], v), dot(views[b].rows[1], v), dot(views[b].rows[2], v));
-  vec4 k = views[b].intrinsics;
+  View view = view_at(view_texels, b);
+  vec4 v = vec4(vertices(id % N_VERTICES).xyz * view.scale.x, 1.0);
+  vec3 cam = vec3(dot(view.rows[0], v), dot(view.rows[1], v), dot(view.rows[2], v));
+  vec4 k = view.intrinsics;
   float inv_z = cam.z > 0.0 ? 1.0 / cam.z : 0.0;
   projected[id] = vec4(k.x * cam.x * inv_z + k.z, k.y * cam.y * inv_z + k.w, cam.z, 0.0);
 }

@@ -10,12 +10,17 @@
 #include "triangle.glsl"
 #include "tiles.glsl"
 #include "tile_pixel.glsl"
-layout(std430, binding = 0) readonly buffer TileOffset { uint tile_offset[]; };
+layout(binding = 0) uniform usamplerBuffer tile_offset_texels;
+uint tile_offset(uint i) { return texelFetch(tile_offset_texels, int(i)).x; }
 layout(binding = 1) uniform samplerBuffer tile_texels;
-layout(std430, binding = 2) readonly buffer Transmit { float transmit[]; };
-layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
-layout(std430, binding = 4) readonly buffer ImageLoss { vec4 image_loss[]; };
-layout(std430, binding = 5) readonly buffer GradImage { float grad_image[]; };
+layout(binding = 2) uniform samplerBuffer transmit_texels;
+float transmit(uint i) { return texelFetch(transmit_texels, int(i)).x; }
+layout(binding = 3) uniform usamplerBuffer labels_texels;
+uint labels(uint i) { return texelFetch(labels_texels, int(i)).x; }
+layout(binding = 4) uniform samplerBuffer image_loss_texels;
+vec4 image_loss(uint i) { return texelFetch(image_loss_texels, int(i)); }
+layout(binding = 5) uniform samplerBuffer grad_image_texels;
+float grad_image(uint i) { return texelFetch(grad_image_texels, int(i)).x; }
 layout(std430, binding = 6) writeonly buffer EntryGrad { float entry_grad[]; };
 layout(std430, binding = 7) buffer Status { uint status[]; };
 #include "list_triangle.glsl"
@@ -28,14 +33,14 @@ void main() {
   if (!tile_exists(t) || subgroup_size_mismatch()) return;
   float coef[MAX_PIXELS_PER_LANE];  // dL/dd_f = coef * p_f at each pixel
   bool any_live = false;
-  float scale = GRAD_FROM_IMAGE ? 0.0 : image_loss[t.image].w;
+  float scale = GRAD_FROM_IMAGE ? 0.0 : image_loss(t.image).w;
   uint word = GRAD_FROM_IMAGE ? 0u : lane_labels(t);
   for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
     coef[k] = 0.0;
     if (!in_image(t, k)) continue;
     uint index = pixel_index(t, k);
-    float one_minus_s = transmit[index];
-    float g = GRAD_FROM_IMAGE ? grad_image[index]
+    float one_minus_s = transmit(index);
+    float g = GRAD_FROM_IMAGE ? grad_image(index)
                               : mask_loss_gradient(label_of(word, k), 1.0 - one_minus_s, scale);
     bool live = g != 0.0 && one_minus_s >= SATURATED;
     coef[k] = live ? -g * pc.inv_sigma * one_minus_s : 0.0;

@@ -13,10 +13,12 @@
 #include "triangle.glsl"
 #include "tiles.glsl"
 #include "tile_pixel.glsl"
-layout(std430, binding = 0) readonly buffer TileOffset { uint tile_offset[]; };
+layout(binding = 0) uniform usamplerBuffer tile_offset_texels;
+uint tile_offset(uint i) { return texelFetch(tile_offset_texels, int(i)).x; }
 layout(binding = 1) uniform samplerBuffer tile_texels;
 layout(std430, binding = 2) buffer Transmit { float transmit[]; };
-layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
+layout(binding = 3) uniform usamplerBuffer labels_texels;
+uint labels(uint i) { return texelFetch(labels_texels, int(i)).x; }
 layout(std430, binding = 4) writeonly buffer TilePartials { vec2 tile_partials[]; };
 #include "list_triangle.glsl"
 #include "labels.glsl"

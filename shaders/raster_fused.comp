@@ -12,12 +12,15 @@
 #include "triangle.glsl"
 #include "tiles.glsl"
 #include "tile_pixel.glsl"
-layout(std430, binding = 0) readonly buffer TileOffset { uint tile_offset[]; };
+layout(binding = 0) uniform usamplerBuffer tile_offset_texels;
+uint tile_offset(uint i) { return texelFetch(tile_offset_texels, int(i)).x; }
 layout(binding = 1) uniform samplerBuffer tile_texels;
 layout(std430, binding = 2) writeonly buffer Transmit { float transmit[]; };
-layout(std430, binding = 3) readonly buffer Labels { uint labels[]; };
+layout(binding = 3) uniform usamplerBuffer labels_texels;
+uint labels(uint i) { return texelFetch(labels_texels, int(i)).x; }
 layout(std430, binding = 4) writeonly buffer TilePartials { vec2 tile_partials[]; };
-layout(std430, binding = 5) readonly buffer ImageScale { float image_scale[]; };
+layout(binding = 5) uniform samplerBuffer image_scale_texels;
+float image_scale(uint i) { return texelFetch(image_scale_texels, int(i)).x; }
 layout(std430, binding = 6) writeonly buffer EntryGrad { float entry_grad[]; };
 layout(std430, binding = 7) buffer Status { uint status[]; };
 #include "list_triangle.glsl"
@@ -36,7 +39,7 @@ void main() {
   multiply_transmittance(t, begin, end, prod);
 
   uint word = lane_labels(t);
-  float scale = image_scale[t.image];
+  float scale = image_scale(t.image);
   float coef[MAX_PIXELS_PER_LANE];
   vec2 mine = vec2(0.0);
   bool any_live = false;

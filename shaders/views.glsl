@@ -4,3 +4,12 @@ struct View {
   vec4 intrinsics;
   vec4 scale;
 };
+
+// View b of a batch stored as 6 rgba32f texels (see View).
+View view_at(samplerBuffer texels, uint b) {
+  View v;
+  for (int j = 0; j < 4; ++j) v.rows[j] = texelFetch(texels, int(6u * b) + j);
+  v.intrinsics = texelFetch(texels, int(6u * b) + 4);
+  v.scale = texelFetch(texels, int(6u * b) + 5);
+  return v;
+}

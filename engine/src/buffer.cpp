@@ -1,5 +1,6 @@
 #include "copvk/engine/buffer.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "copvk/engine/error.h"
@@ -9,7 +10,8 @@ namespace copvk {
 Buffer::Buffer(const Context& context, std::size_t bytes, MemoryUse use)
     : context_(&context), bytes_(bytes) {
   const auto& vk = context.vk();
-  if (bytes == 0) bytes = 4;  // Vulkan forbids empty buffers; keep size() as asked
+  // Vulkan forbids empty buffers, and a texel view needs whole 16-byte texels; keep size() as asked.
+  bytes = std::max<std::size_t>(16, (bytes + 15) / 16 * 16);
   if (bytes > context.limits().max_storage_buffer_range)
     fail_device("a " + std::to_string(bytes >> 20) + " MiB buffer exceeds the device's " +
                 std::to_string(context.limits().max_storage_buffer_range >> 20) +
@@ -46,16 +48,18 @@ Buffer::Buffer(const Context& context, std::size_t bytes, MemoryUse use)
 
 Buffer::~Buffer() { release(); }
 
-VkBufferView Buffer::texel_view() const {
-  if (!texel_view_) {
-    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-    info.buffer = buffer_;
-    info.format = VK_FORMAT_R32G32B32A32_SFLOAT;
-    info.range = VK_WHOLE_SIZE;
-    check_vk(context_->vk().vkCreateBufferView(context_->device(), &info, nullptr, &texel_view_),
-             "vkCreateBufferView");
-  }
-  return texel_view_;
+VkBufferView Buffer::texel_view(VkFormat format) const {
+  for (const auto& [f, view] : texel_views_)
+    if (f == format) return view;
+  VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  info.buffer = buffer_;
+  info.format = format;
+  info.range = VK_WHOLE_SIZE;
+  VkBufferView view = VK_NULL_HANDLE;
+  check_vk(context_->vk().vkCreateBufferView(context_->device(), &info, nullptr, &view),
+           "vkCreateBufferView");
+  texel_views_.emplace_back(format, view);
+  return view;
 }
 
 Buffer::Buffer(Buffer&& other) noexcept { *this = std::move(other); }
@@ -68,7 +72,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     bytes_ = std::exchange(other.bytes_, 0);
     mapped_ = std::exchange(other.mapped_, nullptr);
-    texel_view_ = std::exchange(other.texel_view_, VK_NULL_HANDLE);
+    texel_views_ = std::exchange(other.texel_views_, {});
   }
   return *this;
 }
@@ -76,8 +80,9 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 void Buffer::release() {
   if (!context_) return;
   const auto& vk = context_->vk();
-  if (texel_view_) vk.vkDestroyBufferView(context_->device(), texel_view_, nullptr);
-  texel_view_ = VK_NULL_HANDLE;
+  for (const auto& [format, view] : texel_views_)
+    vk.vkDestroyBufferView(context_->device(), view, nullptr);
+  texel_views_.clear();
   if (buffer_) vk.vkDestroyBuffer(context_->device(), buffer_, nullptr);
   if (memory_) vk.vkFreeMemory(context_->device(), memory_, nullptr);  // unmaps too
   buffer_ = VK_NULL_HANDLE;

@@ -102,9 +102,9 @@ void CommandStream::dispatch(const ComputePipeline& pipeline,
                              const void* push_constants, std::uint32_t groups_x,
                              std::uint32_t groups_y, std::uint32_t groups_z) {
   const auto& vk = context_.vk();
-  if (buffers.size() != pipeline.storage_buffers() || buffers.size() > kBuffersPerSet)
+  if (buffers.size() != pipeline.bindings() || buffers.size() > kBuffersPerSet)
     fail_device("internal: " + pipeline.name() + " takes " +
-                std::to_string(pipeline.storage_buffers()) + " buffers, got " +
+                std::to_string(pipeline.bindings()) + " buffers, got " +
                 std::to_string(buffers.size()));
   if (groups_x == 0 || groups_y == 0 || groups_z == 0) return;
   const auto& max = context_.limits().max_workgroup_count;
@@ -122,9 +122,9 @@ void CommandStream::dispatch(const ComputePipeline& pipeline,
     w.dstSet = set;
     w.dstBinding = i;
     w.descriptorCount = 1;
-    if (pipeline.texel_bindings() & (1u << i)) {
+    if (VkFormat format = pipeline.texel_format(i); format != VK_FORMAT_UNDEFINED) {
       w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-      views.push_back(b->texel_view());
+      views.push_back(b->texel_view(format));
       w.pTexelBufferView = &views.back();
     } else {
       w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;

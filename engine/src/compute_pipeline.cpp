@@ -6,30 +6,30 @@
 namespace copvk {
 
 ComputePipeline::ComputePipeline(const Context& context, const std::string& shader_name,
-                                 std::uint32_t storage_buffers, std::uint32_t push_constant_bytes,
+                                 std::uint32_t bindings, std::uint32_t push_constant_bytes,
                                  const std::vector<std::uint32_t>& specialization,
-                                 std::uint32_t texel_bindings)
+                                 const TexelBindings& texels)
     : context_(context),
       name_(shader_name),
-      storage_buffers_(storage_buffers),
+      bindings_(bindings),
       push_bytes_(push_constant_bytes),
-      texel_bindings_(texel_bindings) {
+      texels_(texels) {
   const auto& vk = context.vk();
   const VkDevice device = context.device();
   const auto words = shaders::spirv(shader_name);
 
-  std::vector<VkDescriptorSetLayoutBinding> bindings(storage_buffers);
-  for (std::uint32_t i = 0; i < storage_buffers; ++i) {
-    bindings[i].binding = i;
-    bindings[i].descriptorType = texel_bindings & (1u << i)
-                                     ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
-                                     : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    bindings[i].descriptorCount = 1;
-    bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+  std::vector<VkDescriptorSetLayoutBinding> layout_bindings(bindings);
+  for (std::uint32_t i = 0; i < bindings; ++i) {
+    layout_bindings[i].binding = i;
+    layout_bindings[i].descriptorType = texel_format(i) != VK_FORMAT_UNDEFINED
+                                            ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
+                                            : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    layout_bindings[i].descriptorCount = 1;
+    layout_bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = storage_buffers;
-  set_info.pBindings = bindings.data();
+  set_info.bindingCount = bindings;
+  set_info.pBindings = layout_bindings.data();
   VkShaderModule module = VK_NULL_HANDLE;
   try {
     check_vk(vk.vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout_),
@@ -84,6 +84,11 @@ ComputePipeline::ComputePipeline(const Context& context, const std::string& shad
 }
 
 ComputePipeline::~ComputePipeline() { release(); }
+
+VkFormat ComputePipeline::texel_format(std::uint32_t binding) const {
+  auto it = texels_.find(binding);
+  return it == texels_.end() ? VK_FORMAT_UNDEFINED : it->second;
+}
 
 void ComputePipeline::release() {
   const auto& vk = context_.vk();

@@ -37,6 +37,11 @@ constexpr float kCutoffProbability = 1e-4f;  // SPEC.md: outside faces below thi
 
 enum class Job { Forward, MaskLoss, GradImage };
 
+// Texel formats of the read-only bindings (shaders declare them as samplerBuffer/usamplerBuffer).
+constexpr VkFormat kF1 = VK_FORMAT_R32_SFLOAT, kF2 = VK_FORMAT_R32G32_SFLOAT,
+                   kF4 = VK_FORMAT_R32G32B32A32_SFLOAT, kU1 = VK_FORMAT_R32_UINT,
+                   kU4 = VK_FORMAT_R32G32B32A32_UINT;
+
 std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
   return static_cast<std::uint32_t>((a + b - 1) / b);
 }
@@ -83,16 +88,18 @@ struct SilhouetteRenderer::Impl {
         n_pieces(static_cast<std::uint32_t>(topology.pieces.size())),
         spec({c.limits().subgroup_size * tiles_per_wg, tile.w, tile.h, tiles_per_wg, nv, nf,
               s.width, s.height, tiles_x, tiles_y, k_split, n_pieces, tile.px}),
-        project(c, "project_vertices", 3, sizeof(RasterParams), spec),
-        face_setup(c, "face_setup", 4, sizeof(RasterParams), spec),
-        bin_count(c, "bin_count", 4, sizeof(RasterParams), spec),
-        bin_fill(c, "bin_fill", 6, sizeof(RasterParams), spec),
+        project(c, "project_vertices", 3, sizeof(RasterParams), spec, {{0, kF4}, {1, kF4}}),
+        face_setup(c, "face_setup", 4, sizeof(RasterParams), spec, {{0, kU4}, {1, kF4}}),
+        bin_count(c, "bin_count", 4, sizeof(RasterParams), spec, {{0, kF4}, {1, kU4}}),
+        bin_fill(c, "bin_fill", 6, sizeof(RasterParams), spec,
+                 {{0, kF4}, {1, kU4}, {2, kU1}, {4, kU1}}),
         scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams)),
         scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
         scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
-        loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec),
-        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec, 1u << 1),
-        vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec),
+        loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec, {{0, kF2}}),
+        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec, {{0, kU1}, {1, kF4}}),
+        vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec,
+                         {{0, kU4}, {1, kU1}, {2, kU1}, {3, kF2}, {5, kF4}, {6, kF4}, {8, kF4}}),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
     for (std::uint32_t i = 0; i < nv; ++i) {
@@ -117,27 +124,29 @@ struct SilhouetteRenderer::Impl {
     return b;
   }
 
-  // A raster shader specialised with constants 13, 14, ... (its variant flags), binding 1 (the
-  // tile lists) read as texels; made on first use and kept.
+  // A raster shader specialised with constants 13, 14, ... (its variant flags); made on first
+  // use and kept.
   const ComputePipeline& variant(const std::string& shader, std::uint32_t buffers,
-                                 const std::vector<std::uint32_t>& flags) {
+                                 const std::vector<std::uint32_t>& flags,
+                                 const TexelBindings& texels) {
     auto& slot = variants[{shader, flags}];
     if (!slot) {
       auto constants = spec;
       constants.insert(constants.end(), flags.begin(), flags.end());
       slot = std::make_unique<ComputePipeline>(ctx, shader, buffers, sizeof(RasterParams),
-                                               constants, 1u << 1);
+                                               constants, texels);
     }
     return *slot;
   }
   const ComputePipeline& raster_forward(bool first_pass, bool with_loss) {
-    return variant("raster_forward", 5, {first_pass, with_loss});
+    return variant("raster_forward", 5, {first_pass, with_loss}, {{0, kU1}, {1, kF4}, {3, kU1}});
   }
   const ComputePipeline& raster_fused(bool store_silhouette) {
-    return variant("raster_fused", 8, {store_silhouette});
+    return variant("raster_fused", 8, {store_silhouette}, {{0, kU1}, {1, kF4}, {3, kU1}, {5, kF1}});
   }
   const ComputePipeline& raster_backward(bool grad_from_image) {
-    return variant("raster_backward", 8, {grad_from_image});
+    return variant("raster_backward", 8, {grad_from_image},
+                   {{0, kU1}, {1, kF4}, {2, kF1}, {3, kU1}, {4, kF4}, {5, kF1}});
   }
 
   const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {

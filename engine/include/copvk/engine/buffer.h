@@ -1,6 +1,8 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "copvk/engine/context.h"
 
@@ -27,8 +29,8 @@ class Buffer {
   VkBuffer handle() const { return buffer_; }
   std::size_t size() const { return bytes_; }
   void* mapped() const { return mapped_; }
-  // The buffer as rgba32f texels (uniform texel buffer view), made on first use.
-  VkBufferView texel_view() const;
+  // The buffer as a uniform texel buffer of `format`, made on first use and kept.
+  VkBufferView texel_view(VkFormat format) const;
   template <class T>
   T* as() const {
     return static_cast<T*>(mapped_);
@@ -42,7 +44,7 @@ class Buffer {
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   std::size_t bytes_ = 0;
   void* mapped_ = nullptr;
-  mutable VkBufferView texel_view_ = VK_NULL_HANDLE;
+  mutable std::vector<std::pair<VkFormat, VkBufferView>> texel_views_;
 };
 
 }  // namespace copvk

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -7,15 +8,20 @@
 
 namespace copvk {
 
-// A compute pipeline whose descriptor set 0 holds `storage_buffers` storage buffers at bindings
-// 0..n-1, with `push_constant_bytes` of push constants and uint32 specialization constants
-// numbered 0..n-1 in order.
+// Bindings read as uniform texel buffers, with their formats; every other binding is a storage
+// buffer. lavapipe fetches texels far faster than it loads storage buffers at offsets that differ
+// per lane, so read-only data with such offsets goes through texel views.
+using TexelBindings = std::map<std::uint32_t, VkFormat>;
+
+// A compute pipeline whose descriptor set 0 holds `bindings` buffers at bindings 0..n-1, with
+// `push_constant_bytes` of push constants and uint32 specialization constants numbered 0..n-1
+// in order.
 class ComputePipeline {
  public:
   ComputePipeline(const Context& context, const std::string& shader_name,
-                  std::uint32_t storage_buffers, std::uint32_t push_constant_bytes,
+                  std::uint32_t bindings, std::uint32_t push_constant_bytes,
                   const std::vector<std::uint32_t>& specialization = {},
-                  std::uint32_t texel_bindings = 0);
+                  const TexelBindings& texels = {});
   ~ComputePipeline();
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
@@ -23,9 +29,9 @@ class ComputePipeline {
   VkPipeline pipeline() const { return pipeline_; }
   VkPipelineLayout layout() const { return layout_; }
   VkDescriptorSetLayout set_layout() const { return set_layout_; }
-  std::uint32_t storage_buffers() const { return storage_buffers_; }
-  // Bit i set: binding i is a uniform texel buffer (rgba32f) instead of a storage buffer.
-  std::uint32_t texel_bindings() const { return texel_bindings_; }
+  std::uint32_t bindings() const { return bindings_; }
+  // The texel format binding i is read with, or VK_FORMAT_UNDEFINED for a storage buffer.
+  VkFormat texel_format(std::uint32_t binding) const;
   std::uint32_t push_constant_bytes() const { return push_bytes_; }
   const std::string& name() const { return name_; }
 
@@ -34,9 +40,9 @@ class ComputePipeline {
 
   const Context& context_;
   std::string name_;
-  std::uint32_t storage_buffers_;
+  std::uint32_t bindings_;
   std::uint32_t push_bytes_;
-  std::uint32_t texel_bindings_;
+  TexelBindings texels_;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
