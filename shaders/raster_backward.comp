@@ -5,7 +5,6 @@
 // from the mask loss (labels + per-image scale) or, with GRAD_FROM_IMAGE, from a given image.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_vote : require
-#extension GL_KHR_shader_subgroup_ballot : require
 #include "raster_params.glsl"
 #include "triangle.glsl"
 #include "tiles.glsl"

@@ -8,7 +8,6 @@
 // issues a load the variant does not need.
 #extension GL_KHR_shader_subgroup_vote : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
-#extension GL_KHR_shader_subgroup_ballot : require
 #include "raster_params.glsl"
 #include "triangle.glsl"
 #include "tiles.glsl"

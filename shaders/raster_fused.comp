@@ -7,7 +7,6 @@
 // applied afterwards to the vertex gradients. With STORE_SILHOUETTE it also stores 1 - S.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #extension GL_KHR_shader_subgroup_vote : require
-#extension GL_KHR_shader_subgroup_ballot : require
 #include "raster_params.glsl"
 #include "triangle.glsl"
 #include "tiles.glsl"

@@ -97,7 +97,7 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
     info.unusable_reason = "no compute queue";
   } else if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
              (subgroup.supportedOperations & kRequiredSubgroupOps) != kRequiredSubgroupOps) {
-    info.unusable_reason = "compute shaders lack subgroup basic/vote/ballot/arithmetic operations";
+    info.unusable_reason = "compute shaders lack subgroup basic/vote/arithmetic operations";
   } else if (sizes_ok != 8 && sizes_ok != 16 && sizes_ok != 32 && sizes_ok != 64 &&
              sizes_ok != 128) {
     info.unusable_reason = "unsupported subgroup size " + std::to_string(sizes_ok);
