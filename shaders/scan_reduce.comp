@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "scan_params.glsl"
-layout(std430, binding = 0) readonly buffer Data { uint data[]; };
+layout(binding = 0) uniform usamplerBuffer data;
 layout(std430, binding = 1) writeonly buffer BlockSums { uint block_sums[]; };
 layout(std430, binding = 2) writeonly buffer BlockMax { uint block_max[]; };
 
@@ -11,7 +11,7 @@ void main() {
   uint base = block * SCAN_BLOCK + gl_LocalInvocationID.x * SCAN_ITEMS;
   uint sum = 0u, mx = 0u;
   for (uint i = 0u; i < SCAN_ITEMS; ++i) {
-    uint v = base + i < sp.n ? data[base + i] : 0u;
+    uint v = base + i < sp.n ? texelFetch(data, int(min(base + i, sp.n - 1u))).x : 0u;
     sum += v;
     mx = max(mx, v);
   }

@@ -93,9 +93,9 @@ struct SilhouetteRenderer::Impl {
         bin_count(c, "bin_count", 4, sizeof(RasterParams), spec, {{0, kF4}, {1, kU4}}),
         bin_fill(c, "bin_fill", 6, sizeof(RasterParams), spec,
                  {{0, kF4}, {1, kU4}, {2, kU1}, {4, kU1}}),
-        scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams)),
+        scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams), {}, {{0, kU1}}),
         scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
-        scan_apply(c, "scan_apply", 2, sizeof(ScanParams)),
+        scan_apply(c, "scan_apply", 3, sizeof(ScanParams), {}, {{1, kU1}, {2, kU1}}),
         loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec, {{0, kF2}}),
         face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec, {{0, kU1}, {1, kF4}}),
         vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec,
@@ -193,7 +193,7 @@ struct SilhouetteRenderer::Impl {
     dispatch_threads(scan_reduce, {&data, &sums, &maxima}, &sp,
                      std::uint64_t(sp.n_blocks) * kThreads, kThreads);
     stream.dispatch(scan_blocks, {&sums, &maxima, &data, &results}, &sp, 1);
-    dispatch_threads(scan_apply, {&data, &sums}, &sp, std::uint64_t(sp.n_blocks) * kThreads,
+    dispatch_threads(scan_apply, {&data, &sums, &data}, &sp, std::uint64_t(sp.n_blocks) * kThreads,
                      kThreads);
   }
 
