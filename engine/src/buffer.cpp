@@ -10,7 +10,8 @@ namespace copvk {
 Buffer::Buffer(const Context& context, std::size_t bytes, MemoryUse use)
     : context_(&context), bytes_(bytes) {
   const auto& vk = context.vk();
-  // Vulkan forbids empty buffers, and a texel view needs whole 16-byte texels; keep size() as asked.
+  // Vulkan forbids empty buffers, and a texel view needs whole 16-byte texels; keep size() as
+  // asked.
   bytes = std::max<std::size_t>(16, (bytes + 15) / 16 * 16);
   if (bytes > context.limits().max_storage_buffer_range)
     fail_device("a " + std::to_string(bytes >> 20) + " MiB buffer exceeds the device's " +

@@ -103,9 +103,8 @@ void CommandStream::dispatch(const ComputePipeline& pipeline,
                              std::uint32_t groups_y, std::uint32_t groups_z) {
   const auto& vk = context_.vk();
   if (buffers.size() != pipeline.bindings() || buffers.size() > kBuffersPerSet)
-    fail_device("internal: " + pipeline.name() + " takes " +
-                std::to_string(pipeline.bindings()) + " buffers, got " +
-                std::to_string(buffers.size()));
+    fail_device("internal: " + pipeline.name() + " takes " + std::to_string(pipeline.bindings()) +
+                " buffers, got " + std::to_string(buffers.size()));
   if (groups_x == 0 || groups_y == 0 || groups_z == 0) return;
   const auto& max = context_.limits().max_workgroup_count;
   if (groups_x > max[0] || groups_y > max[1] || groups_z > max[2])

@@ -39,6 +39,10 @@ void check_mesh(const Context& c, std::span<const float> v, std::span<const std:
                " per image, more than this device's largest "
                "storage buffer (" +
                mib(limit) + ")");
+  if (std::uint64_t(s.width) * s.height > c.limits().max_texel_buffer_elements)
+    fail_input("render size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+               " has more pixels than this device's texel buffers hold (" +
+               std::to_string(c.limits().max_texel_buffer_elements) + ")");
   if (std::uint64_t(f.size() / 3) * 32 > limit)
     fail_input("mesh has too many faces for one image's buffers on this device");
 }

@@ -164,6 +164,13 @@ struct SilhouetteRenderer::Impl {
                      std::size_t(n_pieces) * 8, std::size_t(tiles_x) * tiles_y * 8});
   }
 
+  // Most texels any per-image slice of a chunk buffer read through a texel view holds (the list
+  // entries are checked once counted).
+  std::size_t per_image_texels() const {
+    return std::max({std::size_t(pixels()), std::size_t(tiles_x) * tiles_y * tile.lanes,
+                     std::size_t(nf) * 2, std::size_t(nf) * k_split * 3, std::size_t(nv)});
+  }
+
   RasterParams params(std::uint32_t n_images) const {
     RasterParams p{};
     p.n_images = n_images;
@@ -234,8 +241,10 @@ struct SilhouetteRenderer::Impl {
       out.loss.assign(job == Job::MaskLoss ? B : 0, 0.0f);
     }
     const std::size_t limit = ctx.limits().max_storage_buffer_range;
+    const std::size_t texel_limit = ctx.limits().max_texel_buffer_elements;
     std::size_t chunk = std::min<std::size_t>(
-        {B, settings.max_chunk_images, std::max<std::size_t>(1, limit / per_image_bytes())});
+        {B, settings.max_chunk_images, std::max<std::size_t>(1, limit / per_image_bytes()),
+         std::max<std::size_t>(1, texel_limit / per_image_texels())});
     for (std::size_t first = 0; first < B;) {
       std::size_t n = std::min(chunk, B - first);
       if (run_chunk(job, views.subspan(first, n), labels, grad_image, kind, want_silhouettes, first,
