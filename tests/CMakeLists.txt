@@ -35,7 +35,7 @@ catch_discover_tests(copvk_tests
   TEST_SPEC "[data]"
   TEST_PREFIX "data: "
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  PROPERTIES ENVIRONMENT "${test_environment}" LABELS data)
+  PROPERTIES ENVIRONMENT "${test_environment}" LABELS data SKIP_RETURN_CODE 77)
 
 find_program(SPIRV_VAL spirv-val REQUIRED)
 add_test(NAME spirv_val

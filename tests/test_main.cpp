@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "shared_data.h"
 #include "support/test_context.h"
 
 namespace {
@@ -26,5 +27,7 @@ CATCH_REGISTER_LISTENER(ValidationListener)
 
 int main(int argc, char** argv) {
   int result = Catch::Session().run(argc, argv);
-  return validation_failed && result == 0 ? 1 : result;
+  if (validation_failed && result == 0) return 1;
+  if (result == 0 && shared_data_skipped()) return kSkippedExitCode;
+  return result;
 }
