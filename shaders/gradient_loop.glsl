@@ -4,7 +4,9 @@
 // no atomics, and the sum does not depend on scheduling.
 // Needs `tile_texels` and `entry_grad`; call in subgroup-uniform control flow.
 void store_entry_gradients(TilePixel t, uint begin, uint end, float coef[MAX_PIXELS_PER_LANE]) {
-  for (uint i = begin; i < end; ++i) {
+  if (begin >= end) return;
+  uint i = begin;
+  do {  // bottom-tested, see multiply_transmittance
     uint e;
     Triangle tri = load_list_triangle(i, e);
     vec2 ga = vec2(0.0), gb = vec2(0.0), gc = vec2(0.0);
@@ -31,7 +33,8 @@ void store_entry_gradients(TilePixel t, uint begin, uint end, float coef[MAX_PIX
     float mine = lane == 0u ? ga.x : lane == 1u ? ga.y : lane == 2u ? gb.x
                : lane == 3u ? gb.y : lane == 4u ? gc.x : gc.y;
     if (lane < 6u) entry_grad[8u * e + lane] = mine;
-  }
+    ++i;
+  } while (i < end);
 }
 
 // Flags a device that ran the shader with another subgroup size than the host planned tiles for.

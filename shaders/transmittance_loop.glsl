@@ -4,13 +4,18 @@
 // Needs `tile_texels`; call in subgroup-uniform control flow.
 void multiply_transmittance(TilePixel t, uint begin, uint end,
                             inout float prod[MAX_PIXELS_PER_LANE]) {
+  // Loops test at the bottom: lavapipe runs a loop's body once more, masked off, when a
+  // top-tested condition fails, so `for` would pay one extra entry per tile and loop.
   const uint BLOCK = 32u;
-  for (uint block = begin; block < end; block += BLOCK) {
+  if (begin >= end) return;
+  uint block = begin;
+  do {
     bool saturated = true;
     for (uint k = 0u; k < PIXELS_PER_LANE; ++k) saturated = saturated && prod[k] < SATURATED;
     if (subgroupAll(saturated)) break;
     uint block_end = min(block + BLOCK, end);
-    for (uint i = block; i < block_end; ++i) {
+    uint i = block;
+    do {
       uint entry;
       Triangle tri = load_list_triangle(i, entry);
       for (uint k = 0u; k < PIXELS_PER_LANE; ++k) {
@@ -20,6 +25,8 @@ void multiply_transmittance(TilePixel t, uint begin, uint end,
         float d = signed_sq_distance(pixel_centre(t, k), tri, edge, s, diff);
         if (d < pc.d_max) prod[k] *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
       }
-    }
-  }
+      ++i;
+    } while (i < block_end);
+    block += BLOCK;
+  } while (block < end);
 }
