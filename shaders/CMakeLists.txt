@@ -11,6 +11,8 @@ set(COPVK_SHADERS
   mask_loss_reduce
   raster_backward
   raster_fused
+  tile_classify
+  dispatch_args
   face_gradients
   vertex_gradients
 )

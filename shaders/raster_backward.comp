@@ -22,14 +22,17 @@ layout(binding = 5) uniform samplerBuffer grad_image_texels;
 float grad_image(uint i) { return texelFetch(grad_image_texels, int(i)).x; }
 layout(std430, binding = 6) writeonly buffer EntryGrad { float entry_grad[]; };
 layout(std430, binding = 7) buffer Status { uint status[]; };
+layout(binding = 8) uniform usamplerBuffer active_tiles_texels;
+uint active_tiles(uint i) { return texelFetch(active_tiles_texels, int(i)).x; }
+#include "active_tiles.glsl"
 #include "list_triangle.glsl"
 #include "labels.glsl"
 #include "gradient_loop.glsl"
 layout(constant_id = 13) const bool GRAD_FROM_IMAGE = false;
 
 void main() {
-  TilePixel t = tile_pixel();
-  if (!tile_exists(t) || subgroup_size_mismatch()) return;
+  TilePixel t;
+  if (!active_tile_pixel(t) || subgroup_size_mismatch()) return;
   float coef[MAX_PIXELS_PER_LANE];  // dL/dd_f = coef * p_f at each pixel
   bool any_live = false;
   float scale = GRAD_FROM_IMAGE ? 0.0 : image_loss(t.image).w;

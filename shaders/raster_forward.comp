@@ -19,6 +19,9 @@ layout(std430, binding = 2) buffer Transmit { float transmit[]; };
 layout(binding = 3) uniform usamplerBuffer labels_texels;
 uint labels(uint i) { return texelFetch(labels_texels, int(i)).x; }
 layout(std430, binding = 4) writeonly buffer TilePartials { vec2 tile_partials[]; };
+layout(binding = 5) uniform usamplerBuffer active_tiles_texels;
+uint active_tiles(uint i) { return texelFetch(active_tiles_texels, int(i)).x; }
+#include "active_tiles.glsl"
 #include "list_triangle.glsl"
 #include "labels.glsl"
 #include "transmittance_loop.glsl"
@@ -26,8 +29,8 @@ layout(constant_id = 13) const bool FIRST_PASS = true;
 layout(constant_id = 14) const bool WITH_LOSS = false;
 
 void main() {
-  TilePixel t = tile_pixel();
-  if (!tile_exists(t)) return;
+  TilePixel t;
+  if (!active_tile_pixel(t)) return;
   uint begin, end;
   list_range(t, begin, end);
   float prod[MAX_PIXELS_PER_LANE];

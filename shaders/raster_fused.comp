@@ -22,6 +22,9 @@ layout(binding = 5) uniform samplerBuffer image_scale_texels;
 float image_scale(uint i) { return texelFetch(image_scale_texels, int(i)).x; }
 layout(std430, binding = 6) writeonly buffer EntryGrad { float entry_grad[]; };
 layout(std430, binding = 7) buffer Status { uint status[]; };
+layout(binding = 8) uniform usamplerBuffer active_tiles_texels;
+uint active_tiles(uint i) { return texelFetch(active_tiles_texels, int(i)).x; }
+#include "active_tiles.glsl"
 #include "list_triangle.glsl"
 #include "labels.glsl"
 #include "transmittance_loop.glsl"
@@ -29,8 +32,8 @@ layout(std430, binding = 7) buffer Status { uint status[]; };
 layout(constant_id = 13) const bool STORE_SILHOUETTE = false;
 
 void main() {
-  TilePixel t = tile_pixel();
-  if (!tile_exists(t) || subgroup_size_mismatch()) return;
+  TilePixel t;
+  if (!active_tile_pixel(t) || subgroup_size_mismatch()) return;
   uint begin, end;
   list_range(t, begin, end);
   float prod[MAX_PIXELS_PER_LANE];

@@ -15,9 +15,12 @@ struct TilePixel {
   uvec2 first;  // this invocation's first pixel
 };
 
-TilePixel tile_pixel() {
+// The subgroup's index among all subgroups of the dispatch.
+uint dispatched_tile() { return linear_workgroup() * TILES_PER_WG + gl_SubgroupID; }
+
+TilePixel tile_pixel_of(uint tile) {
   TilePixel t;
-  t.tile = linear_workgroup() * TILES_PER_WG + gl_SubgroupID;
+  t.tile = tile;
   uint tiles_per_image = TILES_X * TILES_Y;
   t.image = t.tile / tiles_per_image;
   uint local_tile = t.tile % tiles_per_image;

@@ -101,14 +101,29 @@ void CommandStream::dispatch(const ComputePipeline& pipeline,
                              std::initializer_list<const Buffer*> buffers,
                              const void* push_constants, std::uint32_t groups_x,
                              std::uint32_t groups_y, std::uint32_t groups_z) {
-  const auto& vk = context_.vk();
-  if (buffers.size() != pipeline.bindings() || buffers.size() > kBuffersPerSet)
-    fail_device("internal: " + pipeline.name() + " takes " + std::to_string(pipeline.bindings()) +
-                " buffers, got " + std::to_string(buffers.size()));
   if (groups_x == 0 || groups_y == 0 || groups_z == 0) return;
   const auto& max = context_.limits().max_workgroup_count;
   if (groups_x > max[0] || groups_y > max[1] || groups_z > max[2])
     fail_device("internal: " + pipeline.name() + " dispatch exceeds the device's workgroup count");
+  bind(pipeline, buffers, push_constants);
+  context_.vk().vkCmdDispatch(commands_, groups_x, groups_y, groups_z);
+  after_dispatch(pipeline);
+}
+
+void CommandStream::dispatch_indirect(const ComputePipeline& pipeline,
+                                      std::initializer_list<const Buffer*> buffers,
+                                      const void* push_constants, const Buffer& args) {
+  bind(pipeline, buffers, push_constants);
+  context_.vk().vkCmdDispatchIndirect(commands_, args.handle(), 0);
+  after_dispatch(pipeline);
+}
+
+void CommandStream::bind(const ComputePipeline& pipeline,
+                         std::initializer_list<const Buffer*> buffers, const void* push_constants) {
+  const auto& vk = context_.vk();
+  if (buffers.size() != pipeline.bindings() || buffers.size() > kBuffersPerSet)
+    fail_device("internal: " + pipeline.name() + " takes " + std::to_string(pipeline.bindings()) +
+                " buffers, got " + std::to_string(buffers.size()));
   VkDescriptorSet set = allocate_set(pipeline.set_layout());
   std::vector<VkDescriptorBufferInfo> infos;
   std::vector<VkBufferView> views;
@@ -141,7 +156,10 @@ void CommandStream::dispatch(const ComputePipeline& pipeline,
   if (pipeline.push_constant_bytes())
     vk.vkCmdPushConstants(commands_, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
                           pipeline.push_constant_bytes(), push_constants);
-  vk.vkCmdDispatch(commands_, groups_x, groups_y, groups_z);
+}
+
+void CommandStream::after_dispatch(const ComputePipeline& pipeline) {
+  const auto& vk = context_.vk();
   if (timestamps_ && queries_used_ < kMaxQueries) {
     vk.vkCmdWriteTimestamp(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_,
                            queries_used_++);
@@ -155,11 +173,11 @@ void CommandStream::barrier() {
   b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
   b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
                     VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT |
-                    VK_ACCESS_HOST_READ_BIT;
+                    VK_ACCESS_HOST_READ_BIT | VK_ACCESS_INDIRECT_COMMAND_READ_BIT;
   context_.vk().vkCmdPipelineBarrier(
       commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT |
-          VK_PIPELINE_STAGE_HOST_BIT,
+          VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT,
       0, 1, &b, 0, nullptr, 0, nullptr);
 }
 

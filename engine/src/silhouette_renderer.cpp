@@ -63,7 +63,7 @@ struct SilhouetteRenderer::Impl {
   Buffer vertices, faces, pieces, incidence, vertex_pieces;
 
   ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
-      loss_reduce, face_gradients, vertex_gradients;
+      loss_reduce, face_gradients, vertex_gradients, dispatch_args;
   std::map<std::pair<std::string, std::vector<std::uint32_t>>, std::unique_ptr<ComputePipeline>>
       variants;
   CommandStream stream;
@@ -100,6 +100,7 @@ struct SilhouetteRenderer::Impl {
         face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec, {{0, kU1}, {1, kF4}}),
         vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec,
                          {{0, kU4}, {1, kU1}, {2, kU1}, {3, kF2}, {5, kF4}, {6, kF4}, {8, kF4}}),
+        dispatch_args(c, "dispatch_args", 2, 0, spec),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
     for (std::uint32_t i = 0; i < nv; ++i) {
@@ -139,14 +140,19 @@ struct SilhouetteRenderer::Impl {
     return *slot;
   }
   const ComputePipeline& raster_forward(bool first_pass, bool with_loss) {
-    return variant("raster_forward", 5, {first_pass, with_loss}, {{0, kU1}, {1, kF4}, {3, kU1}});
+    return variant("raster_forward", 6, {first_pass, with_loss},
+                   {{0, kU1}, {1, kF4}, {3, kU1}, {5, kU1}});
   }
   const ComputePipeline& raster_fused(bool store_silhouette) {
-    return variant("raster_fused", 8, {store_silhouette}, {{0, kU1}, {1, kF4}, {3, kU1}, {5, kF1}});
+    return variant("raster_fused", 9, {store_silhouette},
+                   {{0, kU1}, {1, kF4}, {3, kU1}, {5, kF1}, {8, kU1}});
   }
   const ComputePipeline& raster_backward(bool grad_from_image) {
-    return variant("raster_backward", 8, {grad_from_image},
-                   {{0, kU1}, {1, kF4}, {2, kF1}, {3, kU1}, {4, kF4}, {5, kF1}});
+    return variant("raster_backward", 9, {grad_from_image},
+                   {{0, kU1}, {1, kF4}, {2, kF1}, {3, kU1}, {4, kF4}, {5, kF1}, {8, kU1}});
+  }
+  const ComputePipeline& tile_classify(bool with_loss) {
+    return variant("tile_classify", 4, {with_loss}, {{0, kU1}, {1, kU1}});
   }
 
   const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
@@ -364,6 +370,14 @@ struct SilhouetteRenderer::Impl {
     if (job == Job::MaskLoss)
       pack_labels(tile, settings.width, settings.height, all_labels.data() + first * pixels(), n,
                   labels.as<std::uint32_t>());
+    // Raster passes run, dispatched indirectly, over the tiles with non-empty lists only.
+    const Buffer& active = buffer("active_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
+    const Buffer& args = buffer("dispatch_args", 16, MemoryUse::Device);
+    stream.fill(active, 0);
+    if (want_silhouettes) stream.fill(transmit, 0x3f800000u);  // 1 - S = 1 where nothing is
+    dispatch_threads(tile_classify(job == Job::MaskLoss),
+                     {&tile_offset, &labels, &active, &tile_partials}, &p, tile_groups, 1);
+    stream.dispatch(dispatch_args, {&active, &args}, nullptr, 1);
     const Buffer* loss_out = nullptr;
     const Buffer* grad_out = nullptr;
     const Buffer* status = nullptr;
@@ -383,17 +397,17 @@ struct SilhouetteRenderer::Impl {
             gradient_scale(all_labels.subspan((first + b) * pixels(), pixels()), kind);
       p.seg_begin = 0;
       p.seg_end = settings.max_list_pass;
-      dispatch_threads(raster_fused(want_silhouettes),
-                       {&tile_offset, &tile_list, &transmit, &labels, &tile_partials, &scale,
-                        entry_grad, status},
-                       &p, tile_groups, 1);
+      stream.dispatch_indirect(raster_fused(want_silhouettes),
+                               {&tile_offset, &tile_list, &transmit, &labels, &tile_partials,
+                                &scale, entry_grad, status, &active},
+                               &p, args);
     } else {
       for (std::uint32_t s = 0; s < passes; ++s) {
         p.seg_begin = s * settings.max_list_pass;
         p.seg_end = p.seg_begin + settings.max_list_pass;
-        dispatch_threads(raster_forward(s == 0, job == Job::MaskLoss),
-                         {&tile_offset, &tile_list, &transmit, &labels, &tile_partials}, &p,
-                         tile_groups, 1);
+        stream.dispatch_indirect(
+            raster_forward(s == 0, job == Job::MaskLoss),
+            {&tile_offset, &tile_list, &transmit, &labels, &tile_partials, &active}, &p, args);
       }
     }
     const Buffer* silhouettes = nullptr;
@@ -413,10 +427,10 @@ struct SilhouetteRenderer::Impl {
       for (std::uint32_t s = 0; s < passes; ++s) {
         p.seg_begin = s * settings.max_list_pass;
         p.seg_end = p.seg_begin + settings.max_list_pass;
-        dispatch_threads(raster_backward(job == Job::GradImage),
-                         {&tile_offset, &tile_list, &transmit, &labels, loss_out, &grad_image,
-                          entry_grad, status},
-                         &p, tile_groups, 1);
+        stream.dispatch_indirect(raster_backward(job == Job::GradImage),
+                                 {&tile_offset, &tile_list, &transmit, &labels, loss_out,
+                                  &grad_image, entry_grad, status, &active},
+                                 &p, args);
       }
     }
     if (job != Job::Forward)

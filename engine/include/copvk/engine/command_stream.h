@@ -27,6 +27,10 @@ class CommandStream {
   void dispatch(const ComputePipeline& pipeline, std::initializer_list<const Buffer*> buffers,
                 const void* push_constants, std::uint32_t groups_x, std::uint32_t groups_y = 1,
                 std::uint32_t groups_z = 1);
+  // Like dispatch, with the workgroup counts read on the device from `args` (3 uints at 0).
+  void dispatch_indirect(const ComputePipeline& pipeline,
+                         std::initializer_list<const Buffer*> buffers, const void* push_constants,
+                         const Buffer& args);
   void submit_and_wait();
 
   // GPU time per pipeline name of the last submission, in milliseconds (timestamps only).
@@ -35,6 +39,9 @@ class CommandStream {
  private:
   void barrier();
   VkDescriptorSet allocate_set(VkDescriptorSetLayout layout);
+  void bind(const ComputePipeline& pipeline, std::initializer_list<const Buffer*> buffers,
+            const void* push_constants);
+  void after_dispatch(const ComputePipeline& pipeline);
 
   const Context& context_;
   VkCommandBuffer commands_ = VK_NULL_HANDLE;

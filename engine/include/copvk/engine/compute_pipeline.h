@@ -18,8 +18,8 @@ using TexelBindings = std::map<std::uint32_t, VkFormat>;
 // in order.
 class ComputePipeline {
  public:
-  ComputePipeline(const Context& context, const std::string& shader_name,
-                  std::uint32_t bindings, std::uint32_t push_constant_bytes,
+  ComputePipeline(const Context& context, const std::string& shader_name, std::uint32_t bindings,
+                  std::uint32_t push_constant_bytes,
                   const std::vector<std::uint32_t>& specialization = {},
                   const TexelBindings& texels = {});
   ~ComputePipeline();

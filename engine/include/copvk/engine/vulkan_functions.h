@@ -65,6 +65,7 @@ namespace copvk {
   X(vkCmdBindDescriptorSets)       \
   X(vkCmdPushConstants)            \
   X(vkCmdDispatch)                 \
+  X(vkCmdDispatchIndirect)         \
   X(vkCmdPipelineBarrier)          \
   X(vkCmdFillBuffer)               \
   X(vkCmdCopyBuffer)               \
