@@ -17,10 +17,17 @@ bool tile_touches(Triangle tri, uint tx, uint ty, float r) {
 }
 
 // Walks the tiles a face touches. Invocation k of the face's k_split invocations takes tile rows
-// first.y + k, first.y + k + k_split, ..., so that no invocation loops for long.
+// first.y + k, first.y + k + k_split, ..., so that no invocation loops for long. The loops test
+// at the bottom: lavapipe runs a top-tested loop's body once more, masked off, at the end.
 #define FOR_EACH_TOUCHED_TILE(rect, tri, k, BODY)                                   \
-  for (uint ty = rect.y + k; ty <= rect.w; ty += K_SPLIT) {                      \
-    for (uint tx = rect.x; tx <= rect.z; ++tx) {                                    \
-      if (tile_touches(tri, tx, ty, pc.r_max)) { BODY }                             \
-    }                                                                               \
+  if (rect.y + k <= rect.w && rect.x <= rect.z) {                                   \
+    uint ty = rect.y + k;                                                           \
+    do {                                                                            \
+      uint tx = rect.x;                                                             \
+      do {                                                                          \
+        if (tile_touches(tri, tx, ty, pc.r_max)) { BODY }                           \
+        ++tx;                                                                       \
+      } while (tx <= rect.z);                                                       \
+      ty += K_SPLIT;                                                                \
+    } while (ty <= rect.w);                                                         \
   }
