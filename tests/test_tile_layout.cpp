@@ -19,7 +19,9 @@ TEST_CASE("labels are packed where the shaders read them, for every subgroup siz
     for (auto& l : labels) l = std::uint8_t(rng() % 3);
     const std::uint32_t tiles_x = (W + t.w - 1) / t.w, tiles_y = (H + t.h - 1) / t.h;
     std::vector<std::uint32_t> words(images * tiles_x * tiles_y * lanes, 0xffffffffu);
-    copvk::pack_labels(t, W, H, labels.data(), images, words.data());
+    std::vector<std::uint32_t> objects(images * tiles_x * tiles_y, 0xffffffffu);
+    copvk::pack_labels(t, W, H, labels.data(), images, words.data(), objects.data());
+    std::vector<std::uint32_t> expected_objects(objects.size(), 0);
     std::size_t checked = 0;
     for (std::uint32_t b = 0; b < images; ++b)
       for (std::uint32_t ty = 0; ty < tiles_y; ++ty)
@@ -31,8 +33,11 @@ TEST_CASE("labels are packed where the shaders read them, for every subgroup siz
               if (x >= W || y >= H) continue;
               const std::uint32_t word = words[((b * tiles_y + ty) * tiles_x + tx) * lanes + l];
               REQUIRE(((word >> (2 * k)) & 3u) == labels[(b * H + y) * W + x]);
+              expected_objects[(b * tiles_y + ty) * tiles_x + tx] +=
+                  labels[(b * H + y) * W + x] == 1;
               ++checked;
             }
     CHECK(checked == labels.size());  // every pixel is some lane's pixel exactly once
+    CHECK(objects == expected_objects);
   }
 }

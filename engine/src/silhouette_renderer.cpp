@@ -68,6 +68,8 @@ struct SilhouetteRenderer::Impl {
       variants;
   CommandStream stream;
 
+  std::vector<std::uint32_t> image_objects;  // object pixels per image of the current chunk
+
   // Per-chunk buffers, grown on demand and kept.
   std::map<std::string, Buffer> pool;
 
@@ -151,9 +153,7 @@ struct SilhouetteRenderer::Impl {
     return variant("raster_backward", 9, {grad_from_image},
                    {{0, kU1}, {1, kF4}, {2, kF1}, {3, kU1}, {4, kF4}, {5, kF1}, {8, kU1}});
   }
-  const ComputePipeline& tile_classify(bool with_loss) {
-    return variant("tile_classify", 4, {with_loss}, {{0, kU1}, {1, kU1}});
-  }
+  const ComputePipeline& tile_classify() { return variant("tile_classify", 2, {}, {{0, kU1}}); }
 
   const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
     Buffer& b = pool[name];
@@ -230,10 +230,6 @@ struct SilhouetteRenderer::Impl {
       if (labels.size() != B * pixels())
         fail_input("labels hold " + std::to_string(labels.size()) +
                    " values; expected B x H x W = " + std::to_string(B * pixels()));
-      for (std::size_t i = 0; i < labels.size(); ++i)
-        if (labels[i] > 2)
-          fail_input("label " + std::to_string(int(labels[i])) + " at pixel " + std::to_string(i) +
-                     " is not 0 (background), 1 (object) or 2 (ignored)");
     }
     if (job == Job::GradImage && grad_image.size() != B * pixels())
       fail_input("dL/dS holds " + std::to_string(grad_image.size()) +
@@ -268,13 +264,20 @@ struct SilhouetteRenderer::Impl {
     }
   }
 
+  // Labels are checked while they are packed, which saves a pass over them; this finds the
+  // first bad one for the message.
+  [[noreturn]] static void fail_bad_label(std::span<const std::uint8_t> labels) {
+    std::size_t i = 0;
+    while (i + 1 < labels.size() && labels[i] <= 2) ++i;
+    fail_input("label " + std::to_string(int(labels[i])) + " at pixel " + std::to_string(i) +
+               " is not 0 (background), 1 (object) or 2 (ignored)");
+  }
+
   // dE/dS_p = scale * keep * (keep * S - ref): 2 / (sum ref + 1e-7) for E_mask, 2 for the plain
   // sum of squares. The clamp of E_mask at 100 is applied to the vertex gradients later.
-  static float gradient_scale(std::span<const std::uint8_t> labels, MaskLossKind kind) {
+  static float gradient_scale(std::uint32_t object_pixels, MaskLossKind kind) {
     if (kind == MaskLossKind::SumOfSquares) return 2.0f;
-    std::size_t object = 0;
-    for (std::uint8_t l : labels) object += l == std::uint8_t(Label::Object);
-    return 2.0f / (float(object) + 1e-7f);
+    return 2.0f / (float(object_pixels) + 1e-7f);
   }
 
   // Entry gradients -> per (face, k) -> per vertex piece -> per camera-frame vertex; with
@@ -365,18 +368,30 @@ struct SilhouetteRenderer::Impl {
         bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_list},
         &p, face_slots, kThreads);
     const Buffer& labels = buffer("labels", std::size_t(tiles) * tile.lanes * 4, MemoryUse::Upload);
+    // Written by the host with every tile's loss partials for S = 0, then by the raster passes for
+    // the tiles they cover.
     const Buffer& tile_partials =
-        buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Device);
-    if (job == Job::MaskLoss)
-      pack_labels(tile, settings.width, settings.height, all_labels.data() + first * pixels(), n,
-                  labels.as<std::uint32_t>());
+        buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Upload);
+    if (job == Job::MaskLoss) {
+      std::vector<std::uint32_t> objects(tiles);
+      if (!pack_labels(tile, settings.width, settings.height, all_labels.data() + first * pixels(),
+                       n, labels.as<std::uint32_t>(), objects.data()))
+        fail_bad_label(all_labels);
+      float* partials = tile_partials.as<float>();
+      for (std::uint32_t i = 0; i < tiles; ++i)
+        partials[2 * i] = partials[2 * i + 1] = float(objects[i]);
+      image_objects.assign(n, 0);
+      const std::uint32_t per_image = tiles_x * tiles_y;
+      for (std::uint32_t b = 0; b < n; ++b)
+        for (std::uint32_t i = 0; i < per_image; ++i)
+          image_objects[b] += objects[b * per_image + i];
+    }
     // Raster passes run, dispatched indirectly, over the tiles with non-empty lists only.
     const Buffer& active = buffer("active_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
     const Buffer& args = buffer("dispatch_args", 16, MemoryUse::Device);
     stream.fill(active, 0);
     if (want_silhouettes) stream.fill(transmit, 0x3f800000u);  // 1 - S = 1 where nothing is
-    dispatch_threads(tile_classify(job == Job::MaskLoss),
-                     {&tile_offset, &labels, &active, &tile_partials}, &p, tile_groups, 1);
+    dispatch_threads(tile_classify(), {&tile_offset, &active}, &p, tiles, kThreads);
     stream.dispatch(dispatch_args, {&active, &args}, nullptr, 1);
     const Buffer* loss_out = nullptr;
     const Buffer* grad_out = nullptr;
@@ -393,8 +408,7 @@ struct SilhouetteRenderer::Impl {
     if (fused) {
       const Buffer& scale = buffer("image_scale", std::size_t(n) * 4, MemoryUse::Upload);
       for (std::uint32_t b = 0; b < n; ++b)
-        scale.as<float>()[b] =
-            gradient_scale(all_labels.subspan((first + b) * pixels(), pixels()), kind);
+        scale.as<float>()[b] = gradient_scale(image_objects[b], kind);
       p.seg_begin = 0;
       p.seg_end = settings.max_list_pass;
       stream.dispatch_indirect(raster_fused(want_silhouettes),

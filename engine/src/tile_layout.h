@@ -14,8 +14,11 @@ struct TileLayout {
 TileLayout tile_layout(std::uint32_t subgroup_size);
 
 // Labels (width x height bytes per image) in the shaders' tile order (shaders/labels.glsl):
-// one word per (tile, lane), 2 bits per pixel of the lane's column.
-void pack_labels(const TileLayout& tile, std::uint32_t width, std::uint32_t height,
-                 const std::uint8_t* labels, std::uint32_t images, std::uint32_t* words);
+// one word per (tile, lane), 2 bits per pixel of the lane's column. Also counts the object
+// pixels of every tile into `tile_objects` (one per tile, image after image). Returns false if
+// any label is above 2 (the words are then meaningless).
+bool pack_labels(const TileLayout& tile, std::uint32_t width, std::uint32_t height,
+                 const std::uint8_t* labels, std::uint32_t images, std::uint32_t* words,
+                 std::uint32_t* tile_objects);
 
 }  // namespace copvk
