@@ -9,37 +9,45 @@ layout(push_constant) uniform ScanParams {
 const uint SCAN_THREADS = 256u;
 const uint SCAN_ITEMS = 8u;
 const uint SCAN_BLOCK = SCAN_THREADS * SCAN_ITEMS;
+#extension GL_KHR_shader_subgroup_arithmetic : require
 layout(local_size_x = 256) in;
 shared uint scan_shared[SCAN_THREADS];
 shared uint max_shared[SCAN_THREADS];
 
 uint scan_workgroup() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }
 
-// Exclusive scan of one value per thread across the workgroup (Hillis-Steele, in shared memory).
+// Exclusive scan of one value per thread across the workgroup: subgroup scans, then one
+// invocation scans the subgroup totals. Two barriers instead of a Hillis-Steele ladder: lavapipe
+// runs each barrier as a switch between the workgroup's subgroups.
 uint workgroup_exclusive_scan(uint value) {
-  uint lid = gl_LocalInvocationID.x;
-  scan_shared[lid] = value;
+  uint inclusive = subgroupInclusiveAdd(value);
+  if (gl_SubgroupInvocationID == gl_SubgroupSize - 1u) scan_shared[gl_SubgroupID] = inclusive;
   barrier();
-  for (uint step = 1u; step < SCAN_THREADS; step <<= 1u) {
-    uint add = lid >= step ? scan_shared[lid - step] : 0u;
-    barrier();
-    scan_shared[lid] += add;
-    barrier();
+  if (gl_LocalInvocationIndex == 0u) {
+    uint running = 0u;
+    for (uint i = 0u; i < gl_NumSubgroups; ++i) {
+      uint total = scan_shared[i];
+      scan_shared[i] = running;
+      running += total;
+    }
   }
-  uint inclusive = scan_shared[lid];
   barrier();
-  return inclusive - value;
+  uint result = scan_shared[gl_SubgroupID] + inclusive - value;
+  barrier();
+  return result;
 }
 
 uint workgroup_max(uint value) {
-  uint lid = gl_LocalInvocationID.x;
-  max_shared[lid] = value;
+  uint m = subgroupMax(value);
+  if (subgroupElect()) max_shared[gl_SubgroupID] = m;
   barrier();
-  for (uint step = SCAN_THREADS / 2u; step > 0u; step >>= 1u) {
-    if (lid < step) max_shared[lid] = max(max_shared[lid], max_shared[lid + step]);
-    barrier();
+  if (gl_LocalInvocationIndex == 0u) {
+    uint best = 0u;
+    for (uint i = 0u; i < gl_NumSubgroups; ++i) best = max(best, max_shared[i]);
+    max_shared[0] = best;
   }
-  uint m = max_shared[0];
   barrier();
-  return m;
+  uint result = max_shared[0];
+  barrier();
+  return result;
 }
