@@ -32,27 +32,31 @@ bool pack_labels(const TileLayout& tile, std::uint32_t width, std::uint32_t heig
   const std::uint32_t tiles_x = (width + tile.w - 1) / tile.w;
   const std::uint32_t tiles_y = (height + tile.h - 1) / tile.h;
   const std::uint32_t step = tile.h / tile.px;  // rows between a lane's pixels
-  std::memset(words, 0, std::size_t(images) * tiles_x * tiles_y * tile.lanes * 4);
-  std::memset(tile_objects, 0, std::size_t(images) * tiles_x * tiles_y * 4);
   std::uint32_t largest = 0;
-  for (std::uint32_t b = 0; b < images; ++b)
-    for (std::uint32_t y = 0; y < height; ++y) {
-      const std::uint32_t ly = y % tile.h;
-      const std::size_t tile_row = std::size_t(b * tiles_y + y / tile.h) * tiles_x;
-      std::uint32_t* row = words + tile_row * tile.lanes + (ly % step) * tile.w;
-      const std::uint32_t shift = 2 * (ly / step);
-      const std::uint8_t* in = labels + (std::size_t(b) * height + y) * width;
+  // Word by word, as the shaders read them: lane l of tile (tx, ty) holds the pixels
+  // (tx w + l % w, ty h + l / w + k step), k < px, at bits 2k.
+  for (std::uint32_t b = 0; b < images; ++b) {
+    const std::uint8_t* image = labels + std::size_t(b) * width * height;
+    for (std::uint32_t ty = 0; ty < tiles_y; ++ty)
       for (std::uint32_t tx = 0; tx < tiles_x; ++tx) {
-        const std::uint32_t x0 = tx * tile.w, n = std::min(tile.w, width - x0);
+        const std::size_t t = (std::size_t(b) * tiles_y + ty) * tiles_x + tx;
         std::uint32_t objects = 0;
-        for (std::uint32_t i = 0; i < n; ++i) {
-          row[tx * tile.lanes + i] |= std::uint32_t(in[x0 + i]) << shift;
-          objects += in[x0 + i] == 1;
-          largest = std::max<std::uint32_t>(largest, in[x0 + i]);
+        for (std::uint32_t l = 0; l < tile.lanes; ++l) {
+          const std::uint32_t x = tx * tile.w + l % tile.w;
+          const std::uint32_t y0 = ty * tile.h + l / tile.w;
+          std::uint32_t word = 0;
+          if (x < width)
+            for (std::uint32_t k = 0, y = y0; k < tile.px && y < height; ++k, y += step) {
+              const std::uint32_t label = image[std::size_t(y) * width + x];
+              word |= label << (2 * k);
+              objects += label == 1;
+              largest = std::max(largest, label);
+            }
+          words[t * tile.lanes + l] = word;
         }
-        tile_objects[tile_row + tx] += objects;
+        tile_objects[t] = objects;
       }
-    }
+  }
   return largest <= 2;
 }
 
