@@ -14,6 +14,8 @@ void multiply_transmittance(TilePixel t, uint begin, uint end,
     for (uint k = 0u; k < PIXELS_PER_LANE; ++k) saturated = saturated && prod[k] < SATURATED;
     if (subgroupAll(saturated)) break;
     uint block_end = min(block + BLOCK, end);
+    float denominator[MAX_PIXELS_PER_LANE];
+    for (uint k = 0u; k < PIXELS_PER_LANE; ++k) denominator[k] = 1.0;
     uint i = block;
     do {
       uint entry;
@@ -23,10 +25,13 @@ void multiply_transmittance(TilePixel t, uint begin, uint end,
         float s;
         vec2 diff;
         float d = signed_sq_distance(pixel_centre(t, k), tri, edge, s, diff);
-        if (d < pc.d_max) prod[k] *= 1.0 / (1.0 + exp(-d * pc.inv_sigma));
+        // 1 - p_f = 1 / (1 + e), e = exp(-d / sigma): keep the denominators' product and divide
+        // once per block (an overflow to infinity is the right limit, 1 - S = 0).
+        if (d < pc.d_max) denominator[k] *= 1.0 + exp(-d * pc.inv_sigma);
       }
       ++i;
     } while (i < block_end);
+    for (uint k = 0u; k < PIXELS_PER_LANE; ++k) prod[k] /= denominator[k];
     block += BLOCK;
   } while (block < end);
 }
