@@ -85,8 +85,9 @@ VkDescriptorSet CommandStream::allocate_set(VkDescriptorSetLayout layout) {
   }
 }
 
-void CommandStream::fill(const Buffer& buffer, std::uint32_t value) {
-  context_.vk().vkCmdFillBuffer(commands_, buffer.handle(), 0, VK_WHOLE_SIZE, value);
+void CommandStream::fill(const Buffer& buffer, std::uint32_t value, std::size_t bytes) {
+  if (bytes == 0) return;
+  context_.vk().vkCmdFillBuffer(commands_, buffer.handle(), 0, bytes, value);
   barrier();
 }
 

@@ -331,7 +331,7 @@ struct SilhouetteRenderer::Impl {
     const Buffer& results = buffer("results", 16, MemoryUse::Readback);
 
     stream.begin();
-    stream.fill(tile_offset, 0);
+    stream.fill(tile_offset, 0, (std::size_t(tiles) + 1) * 4);
     dispatch_threads(project, {&vertices, &view_buf, &projected}, &p, std::uint64_t(n) * nv,
                      kThreads);
     dispatch_threads(face_setup, {&faces, &projected, &face_data, &face_rect}, &p,
@@ -363,7 +363,7 @@ struct SilhouetteRenderer::Impl {
     // run fused in one pass over the tiles.
     const bool fused = job == Job::MaskLoss && passes == 1;
     stream.begin();
-    stream.fill(tile_cursor, 0);
+    stream.fill(tile_cursor, 0, std::size_t(tiles) * 4);
     dispatch_threads(
         bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_list},
         &p, face_slots, kThreads);
@@ -389,8 +389,8 @@ struct SilhouetteRenderer::Impl {
     // Raster passes run, dispatched indirectly, over the tiles with non-empty lists only.
     const Buffer& active = buffer("active_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
     const Buffer& args = buffer("dispatch_args", 16, MemoryUse::Device);
-    stream.fill(active, 0);
-    if (want_silhouettes) stream.fill(transmit, 0x3f800000u);  // 1 - S = 1 where nothing is
+    stream.fill(active, 0, 4);  // the count; the list is written up to it
+    if (want_silhouettes) stream.fill(transmit, 0x3f800000u, px * 4);  // 1 - S = 1 where nothing is
     dispatch_threads(tile_classify(), {&tile_offset, &active}, &p, tiles, kThreads);
     stream.dispatch(dispatch_args, {&active, &args}, nullptr, 1);
     const Buffer* loss_out = nullptr;
@@ -403,7 +403,7 @@ struct SilhouetteRenderer::Impl {
       grad_out = &buffer("vertex_grad", std::size_t(n) * nv * 16, MemoryUse::Readback);
       status = &buffer("status", 16, MemoryUse::Readback);
       std::memset(status->mapped(), 0, 16);
-      stream.fill(*entry_grad, 0);
+      stream.fill(*entry_grad, 0, entries * 32);
     }
     if (fused) {
       const Buffer& scale = buffer("image_scale", std::size_t(n) * 4, MemoryUse::Upload);

@@ -22,7 +22,8 @@ class CommandStream {
   CommandStream& operator=(const CommandStream&) = delete;
 
   void begin();
-  void fill(const Buffer& buffer, std::uint32_t value);
+  // Sets the first `bytes` of the buffer (a multiple of 4) to `value`, 32 bits at a time.
+  void fill(const Buffer& buffer, std::uint32_t value, std::size_t bytes);
   void copy(const Buffer& from, const Buffer& to, std::size_t bytes);
   void dispatch(const ComputePipeline& pipeline, std::initializer_list<const Buffer*> buffers,
                 const void* push_constants, std::uint32_t groups_x, std::uint32_t groups_y = 1,
