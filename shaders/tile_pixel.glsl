@@ -30,8 +30,6 @@ TilePixel tile_pixel_of(uint tile) {
   return t;
 }
 
-bool tile_exists(TilePixel t) { return t.image < pc.n_images; }
-
 // Pixel k (< PIXELS_PER_LANE) of this invocation.
 uvec2 lane_pixel(TilePixel t, uint k) {
   return t.first + uvec2(0u, k * (TILE_H / PIXELS_PER_LANE));
