@@ -176,3 +176,39 @@ TEST_CASE("reference and GPU gradients agree with central finite differences", "
   INFO(compared << " coordinates compared, " << at_kinks << " at kinks");
   CHECK(compared >= int(scene.vertices_camera.size()) * 3 / 4);
 }
+
+TEST_CASE("object-frame gradients match finite differences of the object vertices", "[backward]") {
+  test::Mesh mesh = test::two_boxes();
+  const int W = 34, H = 30;
+  std::mt19937 rng(31);
+  View view = test::random_view(rng, 3.0f, 34.0f, W, H);
+  auto target = reference::silhouette(
+      test::reference_scene(mesh, test::random_view(rng, 3.0f, 34.0f, W, H), W, H));
+  auto labels = test::labels_from(target.silhouette, W, H, rng);
+  RenderSettings s;
+  s.width = W;
+  s.height = H;
+  SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, s);
+  auto gpu = renderer.mask_loss(std::vector<View>{view}, labels, MaskLossKind::SumOfSquares);
+  const auto object = object_frame_gradients(view, gpu.grad_vertices);
+  auto base = reference::mask_loss(test::reference_scene(mesh, view, W, H), labels,
+                                   MaskLossKind::SumOfSquares);
+  const double scale = max_abs(base.grad_camera) * view.scale;  // object gradients' magnitude
+  const float h = 1e-4f;
+  int compared = 0;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    test::Mesh plus = mesh, minus = mesh;
+    plus.vertices[i] += h;
+    minus.vertices[i] -= h;
+    auto ep = reference::mask_loss(test::reference_scene(plus, view, W, H), labels,
+                                   MaskLossKind::SumOfSquares);
+    auto em = reference::mask_loss(test::reference_scene(minus, view, W, H), labels,
+                                   MaskLossKind::SumOfSquares);
+    if (ep.pattern != base.pattern || em.pattern != base.pattern) continue;  // a kink in reach
+    const double fd = (ep.loss - em.loss) / (double(plus.vertices[i]) - double(minus.vertices[i]));
+    INFO("coordinate " << i << " fd " << fd << " gpu " << object[i]);
+    CHECK(std::abs(object[i] - fd) <= 2e-3 * std::max(std::abs(fd), 0.05 * scale));
+    ++compared;
+  }
+  CHECK(compared >= int(mesh.vertices.size()) * 3 / 4);
+}

@@ -70,17 +70,10 @@ void run_render(const RenderOptions& o) {
     auto result = renderer.mask_loss(views, labels, MaskLossKind::SumOfSquares, true);
     silhouette = std::move(result.silhouettes);
     if (!o.grad.empty()) {
-      // dL/dv_object = scale * A^T dL/dv_camera, A the 3x3 block of T_camera_from_object.
+      const std::vector<double> object = object_frame_gradients(view, result.grad_vertices);
       nlohmann::json grads = nlohmann::json::array();
-      const auto& T = view.T_camera_from_object;
-      for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-        const float* g = result.grad_vertices.data() + 3 * v;
-        std::array<double, 3> out{};
-        for (int c = 0; c < 3; ++c)
-          out[c] = view.scale *
-                   (double(T[c]) * g[0] + double(T[4 + c]) * g[1] + double(T[8 + c]) * g[2]);
-        grads.push_back(out);
-      }
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v)
+        grads.push_back({object[3 * v], object[3 * v + 1], object[3 * v + 2]});
       nlohmann::json doc = {{"loss", result.loss[0]}, {"grad_vertices_obj", grads}};
       io::write_text_file_atomic(o.grad, doc.dump() + "\n");
     }

@@ -473,6 +473,17 @@ struct SilhouetteRenderer::Impl {
   }
 };
 
+std::vector<double> object_frame_gradients(const View& view, std::span<const float> grad_camera) {
+  const auto& T = view.T_camera_from_object;
+  std::vector<double> out(grad_camera.size());
+  for (std::size_t v = 0; v + 2 < grad_camera.size(); v += 3)
+    for (int c = 0; c < 3; ++c)
+      out[v + c] = double(view.scale) *
+                   (double(T[c]) * grad_camera[v] + double(T[4 + c]) * grad_camera[v + 1] +
+                    double(T[8 + c]) * grad_camera[v + 2]);
+  return out;
+}
+
 SilhouetteRenderer::SilhouetteRenderer(const Context& context, std::span<const float> vertices,
                                        std::span<const std::uint32_t> faces,
                                        const RenderSettings& settings) {

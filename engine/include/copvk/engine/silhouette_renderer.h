@@ -23,6 +23,10 @@ struct View {
   Intrinsics K;
 };
 
+// Chains camera-frame vertex gradients (3 per vertex) of one view to the object frame:
+// dL/dv_object = scale * A^T dL/dv_camera, A the 3x3 block of T_camera_from_object.
+std::vector<double> object_frame_gradients(const View& view, std::span<const float> grad_camera);
+
 // Target label per pixel of the mask loss.
 enum class Label : std::uint8_t { Background = 0, Object = 1, Ignored = 2 };
 
