@@ -58,6 +58,19 @@ TEST_CASE("bad batches and sizes are rejected with clear errors", "[errors]") {
   std::vector<std::uint8_t> bad_labels(256, 7);
   CHECK_THROWS_WITH(renderer.mask_loss(one, bad_labels, MaskLossKind::Normalized),
                     Contains("label 7"));
+  CHECK_THROWS_WITH(renderer.prepare_targets(short_labels), Contains("multiple of H x W = 256"));
+  std::vector<std::uint8_t> two_images(512, 0);
+  MaskTargets two = renderer.prepare_targets(two_images);
+  CHECK(two.images() == 2);
+  CHECK_THROWS_WITH(renderer.mask_loss(one, two, MaskLossKind::Normalized),
+                    Contains("hold 2 images") && Contains("one per view, 1"));
+  RenderSettings wider = small();
+  wider.width = 32;
+  SilhouetteRenderer other(ctx, mesh.vertices, mesh.faces, wider);
+  std::vector<std::uint8_t> wide_labels(512, 0);
+  CHECK_THROWS_WITH(
+      renderer.mask_loss(one, other.prepare_targets(wide_labels), MaskLossKind::Normalized),
+      Contains("prepared for 32x16") && Contains("draws 16x16"));
   one[0].T_camera_from_object[5] = std::numeric_limits<float>::infinity();
   CHECK_THROWS_WITH(renderer.render(one), Contains("view 0") && Contains("not finite"));
 

@@ -89,6 +89,40 @@ TEST_CASE("mask-loss gradients match the reference", "[backward]") {
   }
 }
 
+TEST_CASE("targets prepared once serve every call and every chunk", "[backward]") {
+  test::Mesh mesh = test::icosphere(2);
+  RenderSettings s;
+  s.width = 24;
+  s.height = 20;
+  s.max_chunk_images = 2;  // 5 images in 3 submissions: each takes its slice of the targets
+  SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, s);
+  std::mt19937 rng(21);
+  std::vector<std::uint8_t> labels;
+  for (int b = 0; b < 5; ++b) {
+    auto target = reference::silhouette(test::reference_scene(
+        mesh, test::random_view(rng, 3.0f, 24.0f, s.width, s.height), s.width, s.height));
+    auto l = test::labels_from(target.silhouette, s.width, s.height, rng);
+    labels.insert(labels.end(), l.begin(), l.end());
+  }
+  const MaskTargets targets = renderer.prepare_targets(labels);
+  REQUIRE(targets.images() == 5);
+  for (int step = 0; step < 2; ++step) {
+    std::vector<View> views;
+    for (int b = 0; b < 5; ++b) views.push_back(test::random_view(rng, 3.0f, 24.0f, 24, 20));
+    auto gpu = renderer.mask_loss(views, targets, MaskLossKind::SumOfSquares);
+    for (int b = 0; b < 5; ++b) {
+      std::vector<std::uint8_t> lb(labels.begin() + b * 480, labels.begin() + (b + 1) * 480);
+      auto ref = reference::mask_loss(test::reference_scene(mesh, views[b], 24, 20), lb,
+                                      MaskLossKind::SumOfSquares);
+      INFO("step " << step << " view " << b);
+      REQUIRE(ref.loss > 0);
+      CHECK(std::abs(gpu.loss[b] - ref.loss) <= 1e-4 * std::max(1.0, ref.loss));
+      CHECK(relative_error(gpu.grad_vertices.data() + std::size_t(b) * mesh.vertex_count() * 3,
+                           ref.grad_camera) <= 1e-3);
+    }
+  }
+}
+
 TEST_CASE("a clamped mask loss has zero gradient", "[backward]") {
   test::Mesh mesh = test::icosphere(1);
   RenderSettings s;

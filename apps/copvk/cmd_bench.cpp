@@ -54,10 +54,14 @@ void run_bench(const BenchOptions& o) {
     const std::size_t row = (i / o.size) % o.size;
     labels[i] = row >= o.size / 3 && row < o.size / 2 ? 2 : (targets[i] > 0.5f ? 1 : 0);
   }
-  renderer.mask_loss(views, labels, MaskLossKind::Normalized);  // warm-up
+  // As in an optimiser, the targets are packed once and every step renders against them; the
+  // packing is timed on its own.
+  const double prepare = median_ms(o.repeat, [&] { renderer.prepare_targets(labels); });
+  const MaskTargets prepared = renderer.prepare_targets(labels);
+  renderer.mask_loss(views, prepared, MaskLossKind::Normalized);  // warm-up
   const double forward = median_ms(o.repeat, [&] { renderer.render(views); });
   const double both =
-      median_ms(o.repeat, [&] { renderer.mask_loss(views, labels, MaskLossKind::Normalized); });
+      median_ms(o.repeat, [&] { renderer.mask_loss(views, prepared, MaskLossKind::Normalized); });
   const RenderStats& stats = renderer.stats();
   nlohmann::json line = {
       {"bench", "render"},
@@ -70,6 +74,7 @@ void run_bench(const BenchOptions& o) {
       {"forward_ms_per_image", forward / o.batch},
       {"backward_ms_per_image", (both - forward) / o.batch},
       {"images_per_s_forward_backward", 1000.0 * o.batch / both},
+      {"prepare_targets_ms_per_image", prepare / o.batch},
       {"list_entries_per_image", double(stats.list_entries) / o.batch},
       {"pairs_per_image", double(stats.list_entries) * stats.tile_pixels / o.batch}};
   if (o.profile) {

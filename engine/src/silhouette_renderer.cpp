@@ -68,8 +68,6 @@ struct SilhouetteRenderer::Impl {
       variants;
   CommandStream stream;
 
-  std::vector<std::uint32_t> image_objects;  // object pixels per image of the current chunk
-
   // Per-chunk buffers, grown on demand and kept.
   std::map<std::string, Buffer> pool;
 
@@ -221,15 +219,20 @@ struct SilhouetteRenderer::Impl {
     }
   }
 
-  void run(Job job, std::span<const View> views, std::span<const std::uint8_t> labels,
+  void run(Job job, std::span<const View> views, const MaskTargets::Packed* targets,
            std::span<const float> grad_image, MaskLossKind kind, bool want_silhouettes,
            MaskLossResult& out) {
     check_views(views);
     const std::size_t B = views.size();
     if (job == Job::MaskLoss) {
-      if (labels.size() != B * pixels())
-        fail_input("labels hold " + std::to_string(labels.size()) +
-                   " values; expected B x H x W = " + std::to_string(B * pixels()));
+      if (targets->width != settings.width || targets->height != settings.height ||
+          !(targets->tile == tile))
+        fail_input("mask targets were prepared for " + std::to_string(targets->width) + "x" +
+                   std::to_string(targets->height) + " images; this renderer draws " +
+                   std::to_string(settings.width) + "x" + std::to_string(settings.height));
+      if (targets->images != B)
+        fail_input("mask targets hold " + std::to_string(targets->images) +
+                   " images; expected one per view, " + std::to_string(B));
     }
     if (job == Job::GradImage && grad_image.size() != B * pixels())
       fail_input("dL/dS holds " + std::to_string(grad_image.size()) +
@@ -249,8 +252,8 @@ struct SilhouetteRenderer::Impl {
          std::max<std::size_t>(1, texel_limit / per_image_texels())});
     for (std::size_t first = 0; first < B;) {
       std::size_t n = std::min(chunk, B - first);
-      if (run_chunk(job, views.subspan(first, n), labels, grad_image, kind, want_silhouettes, first,
-                    out)) {
+      if (run_chunk(job, views.subspan(first, n), targets, grad_image, kind, want_silhouettes,
+                    first, out)) {
         first += n;
         ++stats.chunks;
       } else if (n > 1) {
@@ -262,6 +265,29 @@ struct SilhouetteRenderer::Impl {
                     mib(limit) + " storage buffers; lower the render size");
       }
     }
+  }
+
+  MaskTargets prepare_targets(std::span<const std::uint8_t> labels) const {
+    if (labels.empty() || labels.size() % pixels() != 0)
+      fail_input("labels hold " + std::to_string(labels.size()) +
+                 " values; expected a non-zero multiple of H x W = " + std::to_string(pixels()));
+    auto packed = std::make_unique<MaskTargets::Packed>();
+    packed->width = settings.width;
+    packed->height = settings.height;
+    packed->tile = tile;
+    packed->images = labels.size() / pixels();
+    const std::size_t per_image = std::size_t(tiles_x) * tiles_y;
+    packed->words.resize(packed->images * per_image * tile.lanes);
+    packed->tile_objects.resize(packed->images * per_image);
+    if (!pack_labels(tile, settings.width, settings.height, labels.data(),
+                     static_cast<std::uint32_t>(packed->images), packed->words.data(),
+                     packed->tile_objects.data()))
+      fail_bad_label(labels);
+    packed->image_objects.assign(packed->images, 0);
+    for (std::size_t b = 0; b < packed->images; ++b)
+      for (std::size_t i = 0; i < per_image; ++i)
+        packed->image_objects[b] += packed->tile_objects[b * per_image + i];
+    return MaskTargets(std::move(packed));
   }
 
   // Labels are checked while they are packed, which saves a pass over them; this finds the
@@ -304,7 +330,7 @@ struct SilhouetteRenderer::Impl {
                      &p, std::uint64_t(n) * nv, kThreads);
   }
 
-  bool run_chunk(Job job, std::span<const View> views, std::span<const std::uint8_t> all_labels,
+  bool run_chunk(Job job, std::span<const View> views, const MaskTargets::Packed* targets,
                  std::span<const float> all_grad, MaskLossKind kind, bool want_silhouettes,
                  std::size_t first, MaskLossResult& out) {
     const std::uint32_t n = static_cast<std::uint32_t>(views.size());
@@ -355,7 +381,6 @@ struct SilhouetteRenderer::Impl {
     const Buffer& tile_cursor = buffer("tile_cursor", std::size_t(tiles) * 4, MemoryUse::Device);
     const Buffer& tile_list = buffer("tile_list", entries * 32, MemoryUse::Device);
     const Buffer& transmit = buffer("transmit", px * 4, MemoryUse::Device);
-    const std::uint32_t tile_groups = div_up(tiles, tiles_per_wg);
     const std::uint32_t passes =
         std::max<std::uint32_t>(1, div_up(max_list, settings.max_list_pass));
 
@@ -373,18 +398,13 @@ struct SilhouetteRenderer::Impl {
     const Buffer& tile_partials =
         buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Upload);
     if (job == Job::MaskLoss) {
-      std::vector<std::uint32_t> objects(tiles);
-      if (!pack_labels(tile, settings.width, settings.height, all_labels.data() + first * pixels(),
-                       n, labels.as<std::uint32_t>(), objects.data()))
-        fail_bad_label(all_labels);
+      const std::size_t first_tile = first * tiles_x * tiles_y;
+      std::memcpy(labels.mapped(), targets->words.data() + first_tile * tile.lanes,
+                  std::size_t(tiles) * tile.lanes * 4);
+      const std::uint32_t* objects = targets->tile_objects.data() + first_tile;
       float* partials = tile_partials.as<float>();
       for (std::uint32_t i = 0; i < tiles; ++i)
         partials[2 * i] = partials[2 * i + 1] = float(objects[i]);
-      image_objects.assign(n, 0);
-      const std::uint32_t per_image = tiles_x * tiles_y;
-      for (std::uint32_t b = 0; b < n; ++b)
-        for (std::uint32_t i = 0; i < per_image; ++i)
-          image_objects[b] += objects[b * per_image + i];
     }
     // Raster passes run, dispatched indirectly, over the tiles with non-empty lists only.
     const Buffer& active = buffer("active_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
@@ -408,7 +428,7 @@ struct SilhouetteRenderer::Impl {
     if (fused) {
       const Buffer& scale = buffer("image_scale", std::size_t(n) * 4, MemoryUse::Upload);
       for (std::uint32_t b = 0; b < n; ++b)
-        scale.as<float>()[b] = gradient_scale(image_objects[b], kind);
+        scale.as<float>()[b] = gradient_scale(targets->image_objects[first + b], kind);
       p.seg_begin = 0;
       p.seg_end = settings.max_list_pass;
       stream.dispatch_indirect(raster_fused(want_silhouettes),
@@ -504,13 +524,34 @@ std::vector<float> SilhouetteRenderer::render(std::span<const View> views) {
   return std::move(out.silhouettes);
 }
 
+MaskTargets SilhouetteRenderer::prepare_targets(std::span<const std::uint8_t> labels) const {
+  return impl_->prepare_targets(labels);
+}
+
+SilhouetteRenderer::MaskLossResult SilhouetteRenderer::mask_loss(std::span<const View> views,
+                                                                 const MaskTargets& targets,
+                                                                 MaskLossKind kind,
+                                                                 bool keep_silhouettes) {
+  MaskLossResult out;
+  impl_->run(Job::MaskLoss, views, &targets.packed(), {}, kind, keep_silhouettes, out);
+  return out;
+}
+
 SilhouetteRenderer::MaskLossResult SilhouetteRenderer::mask_loss(
     std::span<const View> views, std::span<const std::uint8_t> labels, MaskLossKind kind,
     bool keep_silhouettes) {
-  MaskLossResult out;
-  impl_->run(Job::MaskLoss, views, labels, {}, kind, keep_silhouettes, out);
-  return out;
+  check_views(views);
+  if (labels.size() != views.size() * impl_->pixels())
+    fail_input("labels hold " + std::to_string(labels.size()) +
+               " values; expected B x H x W = " + std::to_string(views.size() * impl_->pixels()));
+  return mask_loss(views, prepare_targets(labels), kind, keep_silhouettes);
 }
+
+MaskTargets::MaskTargets(std::unique_ptr<const Packed> packed) : packed_(std::move(packed)) {}
+MaskTargets::~MaskTargets() = default;
+MaskTargets::MaskTargets(MaskTargets&&) noexcept = default;
+MaskTargets& MaskTargets::operator=(MaskTargets&&) noexcept = default;
+std::size_t MaskTargets::images() const { return packed_->images; }
 
 std::vector<float> SilhouetteRenderer::backward(std::span<const View> views,
                                                 std::span<const float> grad_silhouettes) {

@@ -1,6 +1,9 @@
 #pragma once
 // How the raster shaders cut an image into tiles for a subgroup size.
 #include <cstdint>
+#include <vector>
+
+#include "copvk/engine/silhouette_renderer.h"
 
 namespace copvk {
 
@@ -9,6 +12,7 @@ namespace copvk {
 // lavapipe's 8-wide subgroups (8x4: 123, 8x8: 142, 8x16: 136 images/s, mug at R = 256).
 struct TileLayout {
   std::uint32_t w, h, px, lanes;
+  bool operator==(const TileLayout&) const = default;
 };
 
 TileLayout tile_layout(std::uint32_t subgroup_size);
@@ -20,5 +24,14 @@ TileLayout tile_layout(std::uint32_t subgroup_size);
 bool pack_labels(const TileLayout& tile, std::uint32_t width, std::uint32_t height,
                  const std::uint8_t* labels, std::uint32_t images, std::uint32_t* words,
                  std::uint32_t* tile_objects);
+
+struct MaskTargets::Packed {
+  std::uint32_t width, height;
+  TileLayout tile;
+  std::size_t images;
+  std::vector<std::uint32_t> words;          // pack_labels' words, all images
+  std::vector<std::uint32_t> tile_objects;   // object pixels per tile
+  std::vector<std::uint32_t> image_objects;  // object pixels per image
+};
 
 }  // namespace copvk

@@ -35,6 +35,24 @@ enum class MaskLossKind {
   SumOfSquares,  // sum (keep*S - ref)^2
 };
 
+// Target labels packed once into the raster shaders' layout, for calls that reuse the same
+// targets (an optimiser's steps). Made by SilhouetteRenderer::prepare_targets; usable with any
+// renderer of the same image size on the same kind of device.
+class MaskTargets {
+ public:
+  struct Packed;  // engine-internal
+  explicit MaskTargets(std::unique_ptr<const Packed> packed);
+  ~MaskTargets();
+  MaskTargets(MaskTargets&&) noexcept;
+  MaskTargets& operator=(MaskTargets&&) noexcept;
+
+  std::size_t images() const;
+  const Packed& packed() const { return *packed_; }
+
+ private:
+  std::unique_ptr<const Packed> packed_;
+};
+
 struct RenderSettings {
   std::uint32_t width = 256;
   std::uint32_t height = 256;
@@ -80,6 +98,9 @@ class SilhouetteRenderer {
     std::vector<float> silhouettes;    // B x H x W when asked for
   };
   // `labels`: B x height x width values of Label.
+  MaskTargets prepare_targets(std::span<const std::uint8_t> labels) const;
+  MaskLossResult mask_loss(std::span<const View> views, const MaskTargets& targets,
+                           MaskLossKind kind, bool keep_silhouettes = false);
   MaskLossResult mask_loss(std::span<const View> views, std::span<const std::uint8_t> labels,
                            MaskLossKind kind, bool keep_silhouettes = false);
 
