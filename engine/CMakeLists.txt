@@ -9,6 +9,7 @@ add_library(copvk_engine STATIC
   src/render_checks.cpp
   src/tile_layout.cpp
   src/mesh_topology.cpp
+  src/geometry_energies.cpp
   $<TARGET_OBJECTS:copvk_shaders>
 )
 add_library(copvk::engine ALIAS copvk_engine)

@@ -15,24 +15,36 @@ set(COPVK_SHADERS
   dispatch_args
   face_gradients
   vertex_gradients
+  pose_object
+  push_energy
+  pull_energy
 )
+set(COPVK_SORT_SIZES 8 16 32 64 128)
 set(COPVK_SHADER_TARGET_ENV vulkan1.2)
 
 set(spv_files)
 set(cpp_files)
 set(registry_entries)
 set(registry_declarations)
-foreach(name IN LISTS COPVK_SHADERS)
-  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name}.comp)
+
+# Compiles SOURCE.comp with the given -D definitions into the embedded module NAME.
+function(copvk_add_shader name source)
+  cmake_parse_arguments(ARG "" "" "DEFINES;DEPENDS" ${ARGN})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${source}.comp)
   set(spv ${CMAKE_CURRENT_BINARY_DIR}/${name}.spv)
   set(cpp ${CMAKE_CURRENT_BINARY_DIR}/${name}.spv.cpp)
+  set(defines)
+  foreach(d IN LISTS ARG_DEFINES)
+    list(APPEND defines -D${d})
+  endforeach()
   add_custom_command(
     OUTPUT ${spv}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env ${COPVK_SHADER_TARGET_ENV}
-            -I${CMAKE_CURRENT_SOURCE_DIR} --depfile ${spv}.d -o ${spv} ${src}
-    DEPENDS ${src}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env ${COPVK_SHADER_TARGET_ENV} ${defines}
+            -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_CURRENT_BINARY_DIR}
+            --depfile ${spv}.d -o ${spv} ${src}
+    DEPENDS ${src} ${ARG_DEPENDS}
     DEPFILE ${spv}.d
-    COMMENT "glslang: ${name}.comp"
+    COMMENT "glslang: ${name}"
     VERBATIM)
   add_custom_command(
     OUTPUT ${cpp}
@@ -40,11 +52,28 @@ foreach(name IN LISTS COPVK_SHADERS)
             -P ${PROJECT_SOURCE_DIR}/cmake/spirv_to_cpp.cmake
     DEPENDS ${spv} ${PROJECT_SOURCE_DIR}/cmake/spirv_to_cpp.cmake
     VERBATIM)
-  list(APPEND spv_files ${spv})
-  list(APPEND cpp_files ${cpp})
-  string(APPEND registry_declarations
-    "extern const std::uint32_t ${name}[];\nextern const std::size_t ${name}_words;\n")
-  string(APPEND registry_entries "    {\"${name}\", {${name}, ${name}_words}},\n")
+  set(spv_files ${spv_files} ${spv} PARENT_SCOPE)
+  set(cpp_files ${cpp_files} ${cpp} PARENT_SCOPE)
+  set(registry_declarations "${registry_declarations}extern const std::uint32_t ${name}[];\nextern const std::size_t ${name}_words;\n" PARENT_SCOPE)
+  set(registry_entries "${registry_entries}    {\"${name}\", {${name}, ${name}_words}},\n" PARENT_SCOPE)
+endfunction()
+
+foreach(name IN LISTS COPVK_SHADERS)
+  copvk_add_shader(${name} ${name})
+endforeach()
+
+# E_SG sorts T values per (contact, object vertex) pair with a network of SORT_N >= T inputs;
+# one module per size.
+foreach(n IN LISTS COPVK_SORT_SIZES)
+  set(network ${CMAKE_CURRENT_BINARY_DIR}/sorting_network_${n}.glsl)
+  add_custom_command(
+    OUTPUT ${network}
+    COMMAND ${CMAKE_COMMAND} -DN=${n} -DOUTPUT=${network}
+            -P ${PROJECT_SOURCE_DIR}/cmake/sorting_network.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/cmake/sorting_network.cmake
+    VERBATIM)
+  copvk_add_shader(contact_consistency_${n} contact_consistency
+                   DEFINES SORT_N_VARIANT=${n} DEPENDS ${network})
 endforeach()
 
 configure_file(shader_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shader_registry.cpp @ONLY)

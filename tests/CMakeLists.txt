@@ -2,7 +2,8 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 
 add_library(copvk_reference STATIC
-  reference/soft_silhouette_reference.cpp)
+  reference/soft_silhouette_reference.cpp
+  reference/geometry_reference.cpp)
 target_include_directories(copvk_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(copvk_reference PUBLIC copvk::engine)
 
@@ -17,7 +18,8 @@ add_executable(copvk_tests
   test_errors.cpp
   test_tile_layout.cpp
   test_io.cpp
-  test_io_data.cpp)
+  test_io_data.cpp
+  test_geometry.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
