@@ -21,6 +21,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 add_subdirectory(shaders)
 add_subdirectory(engine)
+add_subdirectory(optim)
 if(COPVK_BUILD_APPS OR COPVK_BUILD_TESTS)
   add_subdirectory(apps)
 endif()

@@ -19,12 +19,13 @@ add_executable(copvk_tests
   test_tile_layout.cpp
   test_io.cpp
   test_io_data.cpp
-  test_geometry.cpp)
+  test_geometry.cpp
+  test_pose_gradients.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
 find_package(nlohmann_json CONFIG REQUIRED)
-target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::io Catch2::Catch2
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io Catch2::Catch2
                       nlohmann_json::nlohmann_json)
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bench_geometry.h"
 #include "bench_views.h"
 #include "commands.h"
 #include "copvk/engine/context.h"
@@ -99,6 +100,7 @@ void add_bench_command(CLI::App& app) {
   render->add_option("--device", o->device, "Device index or name substring");
   render->add_flag("--profile", o->profile, "Add GPU time per shader (timestamp queries)");
   render->callback([o] { run_bench(*o); });
+  add_bench_geometry_command(*bench);
 }
 
 }  // namespace copvk::cli

@@ -1,0 +1,16 @@
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(copvk_optim STATIC
+  src/mesh_normals.cpp
+  src/rotation_6d.cpp
+  src/pose_gradients.cpp)
+add_library(copvk::optim ALIAS copvk_optim)
+target_include_directories(copvk_optim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(copvk_optim PUBLIC copvk::engine Eigen3::Eigen)
+target_compile_options(copvk_optim PRIVATE -Wall -Wextra)
+set_target_properties(copvk_optim PROPERTIES EXPORT_NAME optim OUTPUT_NAME copvk_optim)
+install(TARGETS copvk_optim EXPORT copvkTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/copvk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
