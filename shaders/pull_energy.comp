@@ -26,7 +26,7 @@ void main() {
   const float FAR = 3.0e38;
   float best = FAR, best_q = 0.0;
   uint best_v = 0u;
-  vec3 best_arm = vec3(0.0);  // h - o of the best pair
+  vec3 best_arm = vec3(0.0), best_n = vec3(0.0);  // h - o and n of the best pair
   for (uint c = begin; c < end; ++c) {
     vec3 h = texelFetch(contact_texels, int(t * C + c)).xyz;
     float nearest = FAR;
@@ -50,17 +50,13 @@ void main() {
     best_q = better ? q : best_q;
     best_v = better ? nv : best_v;
     best_arm = better ? arm : best_arm;
+    best_n = better ? n : best_n;
   }
   bool found = end > begin;
   float lambda = texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y;
   float w = gp.pull_weight * lambda / float(R);
-  int pose = int(POSE_TEXELS * kt);
-  vec3 n0 = texelFetch(object_normal_texels, int(best_v)).xyz;
-  vec3 n = vec3(dot(texelFetch(pose_texels, pose).xyz, n0),
-                dot(texelFetch(pose_texels, pose + 1).xyz, n0),
-                dot(texelFetch(pose_texels, pose + 2).xyz, n0));
   float s = sign(best_q);
   pull_out[3u * id] = vec4(found ? w * best : 0.0, uintBitsToFloat(best_v), found ? 1.0 : 0.0, 0.0);
-  pull_out[3u * id + 1u] = vec4(found ? -w * s * n : vec3(0.0), 0.0);
+  pull_out[3u * id + 1u] = vec4(found ? -w * s * best_n : vec3(0.0), 0.0);
   pull_out[3u * id + 2u] = vec4(found ? w * s * best_arm : vec3(0.0), 0.0);
 }

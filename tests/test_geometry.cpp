@@ -325,6 +325,7 @@ TEST_CASE("bad geometry input is rejected with clear errors", "[geometry][errors
                     Contains("object vertex 1 has a non-finite value"));
   try {
     energies.set_hand(bad);
+    FAIL("expected an error");
   } catch (const Error& e) {
     CHECK(e.kind() == ErrorKind::InvalidInput);
   }

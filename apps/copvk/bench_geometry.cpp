@@ -1,15 +1,13 @@
 #include "bench_geometry.h"
 
 #include <Eigen/Geometry>
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "bench_timing.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/geometry_energies.h"
 #include "copvk/optim/mesh_normals.h"
@@ -26,18 +24,6 @@ struct GeometryBenchOptions {
   int repeat = 3;
   std::string device;
 };
-
-double median_ms(int repeat, const std::function<void()>& f) {
-  std::vector<double> ms;
-  for (int i = 0; i < repeat; ++i) {
-    auto t0 = std::chrono::steady_clock::now();
-    f();
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
 
 // A grasp-like hand: C contact vertices in 8 regions on a shell 2-8 mm outside the object's
 // bounding sphere, normals pointing inwards, jittering by 2 mm from frame to frame; poses near

@@ -1,10 +1,9 @@
-#include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "bench_geometry.h"
+#include "bench_timing.h"
 #include "bench_views.h"
 #include "commands.h"
 #include "copvk/engine/context.h"
@@ -22,19 +21,6 @@ struct BenchOptions {
   std::string device;
   bool profile = false;
 };
-
-template <class F>
-double median_ms(int repeat, F&& f) {
-  std::vector<double> ms;
-  for (int i = 0; i < repeat; ++i) {
-    auto t0 = std::chrono::steady_clock::now();
-    f();
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
 
 void run_bench(const BenchOptions& o) {
   std::vector<std::string> warnings;
