@@ -3,12 +3,15 @@
 // E_SG (SPEC.md) and its gradient for one (init k, object vertex v) per invocation, over every
 // contact vertex c: with x_t = |o_t - h_t,c|^2 over the T frames and w_t = lambda_f(t),
 //   F = sum_{i,j} w_i |x_i - x_j|,  dF/dx_i = sum_j (w_i + w_j) sgn(x_i - x_j),
-// both from the sorted x_t with prefix sums, O(T log T) instead of O(T^2): with n_b, W_b (n_a,
-// W_a) the count and weight of values strictly below (above) x_i, dF/dx_i = w_i (n_b - n_a) +
-// W_b - W_a, and sum_j |x_i - x_j| from prefix sums of the sorted values. Ties have sgn 0, as
-// PyTorch's abs has. The sort is a sorting network in registers (constant indices only:
-// lavapipe turns a per-lane array index into memory traffic); SORT_N >= T comes from the
-// variant (sorting_network_N.glsl), slots from T on are padding that sorts last.
+// both from the sorted x_t, O(T log T) instead of O(T^2): with n_b, W_b (n_a, W_a) the count
+// and weight of values strictly below (above) x_i, dF/dx_i = w_i (n_b - n_a) + W_b - W_a, and
+// F = sum_i x_i dF/dx_i since F is homogeneous of degree 1. Without ties, slot s of the sorted
+// values has n_b = s and W_b = the prefix sum of the weights, one pass; ties (sgn 0, as PyTorch's
+// abs has) need the bounds of each tie group, a second pass taken only where a lane has one.
+// The sort is a sorting network in registers (constant indices only: lavapipe turns a per-lane
+// array index into memory traffic); its recorded swaps, replayed backwards, take the gradient
+// back to frame order. SORT_N >= T comes from the variant (sorting_network_N.glsl); slots from T
+// on are padding, which sorts last and stays there.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "geometry_params.glsl"
 #if SORT_N_VARIANT == 8
@@ -31,105 +34,126 @@ layout(std430, binding = 4) writeonly buffer Partials { float partials[]; };
 
 const float PADDING = 3.0e38;
 
-void main() {
-  uint v = gl_GlobalInvocationID.x, k = gl_GlobalInvocationID.y;
-  bool live = v < gp.n_vertices;
-  uint vv = min(v, gp.n_vertices - 1u);
-  uint T = gp.n_frames, C = gp.n_contacts;
-  vec3 o[SORT_N], grad[SORT_N];
-  float lambda[SORT_N];
-#define LOAD_FRAME(s)                                                                    \
-  {                                                                                      \
-    uint kt = k * T + min(s, T - 1u);                                                    \
-    o[s] = texelFetch(posed_texels, int(kt * gp.n_vertices + vv)).xyz;                   \
-    lambda[s] = s < T ? texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y : 0.0;     \
-    grad[s] = vec3(0.0);                                                                 \
+uint T;
+float lambda[SORT_N];
+float total_weight;
+
+// F for one (contact, object vertex) pair over the T frames, with dF/do_t added to grad.
+float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
+  float x[SORT_N], w[SORT_N], g[SORT_N];
+  vec3 diff[SORT_N];
+  bool swapped[SORT_COMPARATORS];
+#define LOAD_PAIR(s)                                \
+  {                                                 \
+    diff[s] = o[s] - h[s];                          \
+    x[s] = s < T ? dot(diff[s], diff[s]) : PADDING; \
+    w[s] = lambda[s];                               \
   }
-  FOR_EACH_SORT_SLOT(LOAD_FRAME)
-  float energy = 0.0;
-  for (uint c = 0u; c < C; ++c) {
-    float x[SORT_N], w[SORT_N], slot[SORT_N], g[SORT_N];
-    vec3 diff[SORT_N];
-#define LOAD_PAIR(s)                                                                    \
-  {                                                                                     \
-    diff[s] = o[s] - texelFetch(contact_texels, int(min(s, T - 1u) * C + c)).xyz;       \
-    x[s] = s < T ? dot(diff[s], diff[s]) : PADDING;                                     \
-    w[s] = lambda[s];                                                                   \
-    slot[s] = float(s);                                                                 \
+  FOR_EACH_SORT_SLOT(LOAD_PAIR)
+#define CE(a, b, n)                 \
+  {                                 \
+    bool swap = x[a] > x[b];        \
+    swapped[n] = swap;              \
+    float lo = min(x[a], x[b]);     \
+    x[b] = max(x[a], x[b]);         \
+    x[a] = lo;                      \
+    float wa = swap ? w[b] : w[a];  \
+    w[b] = swap ? w[a] : w[b];      \
+    w[a] = wa;                      \
   }
-    FOR_EACH_SORT_SLOT(LOAD_PAIR)
-#define CE(a, b)                                             \
-  {                                                          \
-    bool swap = x[a] > x[b];                                 \
-    float lo = min(x[a], x[b]);                              \
-    x[b] = max(x[a], x[b]);                                  \
-    x[a] = lo;                                               \
-    float wa = swap ? w[b] : w[a];                           \
-    w[b] = swap ? w[a] : w[b];                               \
-    w[a] = wa;                                               \
-    float sa = swap ? slot[b] : slot[a];                     \
-    slot[b] = swap ? slot[a] : slot[b];                      \
-    slot[a] = sa;                                            \
-  }
-    SORTING_NETWORK
+  SORTING_NETWORK
 #undef CE
-    // Upwards: sums over the values below each slot (differences from the smallest, which
-    // keeps the float sums small).
-    float base = x[0], sum_below = 0.0, weight_below = 0.0;
-    float tie_count = 0.0, tie_weight = 0.0;  // values strictly below this slot's tie group
-    float count_below[SORT_N], weight_strictly_below[SORT_N], spread[SORT_N];
-#define UPWARDS(s)                                                            \
-  if (s < T) {                                                                \
-    bool tied = s > 0u && x[s] == x[s > 0u ? s - 1u : 0u];                    \
-    tie_count = tied ? tie_count : float(s);                                  \
-    tie_weight = tied ? tie_weight : weight_below;                            \
-    count_below[s] = tie_count;                                               \
-    weight_strictly_below[s] = tie_weight;                                    \
-    float y = x[s] - base;                                                    \
-    spread[s] = y * float(s) - sum_below;                                     \
-    sum_below += y;                                                           \
-    weight_below += w[s];                                                     \
+  float weight_below = 0.0;
+  bool tied = false;
+#define WITHOUT_TIES(s)                                                                   \
+  if (s < T) {                                                                            \
+    g[s] = w[s] * float(2 * int(s) - int(T) + 2) + 2.0 * weight_below - total_weight;     \
+    weight_below += w[s];                                                                 \
+    tied = tied || (s + 1u < T && x[s] == x[min(s + 1u, SORT_N - 1u)]);                   \
+  } else {                                                                                \
+    g[s] = 0.0;                                                                           \
+  }
+  FOR_EACH_SORT_SLOT(WITHOUT_TIES)
+  if (tied) {
+    // Counts and weights strictly below / above each slot's tie group.
+    float count_below[SORT_N], weight_strictly_below[SORT_N];
+    float tie_count = 0.0, tie_weight = 0.0;
+    weight_below = 0.0;
+#define UPWARDS(s)                                         \
+  if (s < T) {                                             \
+    bool same = s > 0u && x[s] == x[s > 0u ? s - 1u : 0u]; \
+    tie_count = same ? tie_count : float(s);               \
+    tie_weight = same ? tie_weight : weight_below;         \
+    count_below[s] = tie_count;                            \
+    weight_strictly_below[s] = tie_weight;                 \
+    weight_below += w[s];                                  \
   }
     FOR_EACH_SORT_SLOT(UPWARDS)
-    float sum_above = 0.0, weight_above = 0.0;
+    float weight_above = 0.0;
     tie_count = 0.0;
     tie_weight = 0.0;
-#define DOWNWARDS(s)                                                                     \
-  if (s < T) {                                                                           \
-    bool tied = s + 1u < T && x[s] == x[min(s + 1u, SORT_N - 1u)];                       \
-    tie_count = tied ? tie_count : float(T - 1u - s);                                    \
-    tie_weight = tied ? tie_weight : weight_above;                                       \
-    float y = x[s] - base;                                                               \
-    energy += w[s] * (spread[s] + sum_above - y * float(T - 1u - s));                    \
-    g[s] = w[s] * (count_below[s] - tie_count) + weight_strictly_below[s] - tie_weight;  \
-    sum_above += y;                                                                      \
-    weight_above += w[s];                                                                \
-  } else {                                                                               \
-    g[s] = 0.0;                                                                          \
+#define DOWNWARDS(s)                                                                    \
+  if (s < T) {                                                                          \
+    bool same = s + 1u < T && x[s] == x[min(s + 1u, SORT_N - 1u)];                      \
+    tie_count = same ? tie_count : float(T - 1u - s);                                   \
+    tie_weight = same ? tie_weight : weight_above;                                      \
+    g[s] = w[s] * (count_below[s] - tie_count) + weight_strictly_below[s] - tie_weight; \
+    weight_above += w[s];                                                               \
   }
     FOR_EACH_SORT_SLOT_REVERSED(DOWNWARDS)
-    // Back to frame order: sort by the original slot, carrying the gradients.
-#define CE(a, b)                                   \
-  {                                                \
-    bool swap = slot[a] > slot[b];                 \
-    float lo = min(slot[a], slot[b]);              \
-    slot[b] = max(slot[a], slot[b]);               \
-    slot[a] = lo;                                  \
-    float ga = swap ? g[b] : g[a];                 \
-    g[b] = swap ? g[a] : g[b];                     \
-    g[a] = ga;                                     \
   }
-    SORTING_NETWORK
+  // Offsets from the smallest value keep the float sum small; sum_s g[s] = 0.
+  float base = x[0], energy = 0.0;
+#define ENERGY(s) \
+  if (s < T) energy += (x[s] - base) * g[s];
+  FOR_EACH_SORT_SLOT(ENERGY)
+#define CE(a, b, n)   \
+  if (swapped[n]) {   \
+    float ga = g[a];  \
+    g[a] = g[b];      \
+    g[b] = ga;        \
+  }
+  SORTING_NETWORK_REVERSED
 #undef CE
-#define ACCUMULATE(s) grad[s] += (2.0 * gp.sg_scale * g[s]) * diff[s];
-    FOR_EACH_SORT_SLOT(ACCUMULATE)
+#define ACCUMULATE(s) grad[s] += g[s] * diff[s];
+  FOR_EACH_SORT_SLOT(ACCUMULATE)
+  return energy;
+}
+
+// Two object vertices per invocation share each contact vertex's fetches.
+void main() {
+  uint k = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
+  uint v0 = 2u * gl_GlobalInvocationID.x, v1 = v0 + 1u;
+  T = gp.n_frames;
+  vec3 o0[SORT_N], o1[SORT_N], grad0[SORT_N], grad1[SORT_N];
+  total_weight = 0.0;
+#define LOAD_FRAME(s)                                                                 \
+  {                                                                                   \
+    uint kt = k * T + min(s, T - 1u);                                                 \
+    o0[s] = texelFetch(posed_texels, int(kt * V + min(v0, V - 1u))).xyz;              \
+    o1[s] = texelFetch(posed_texels, int(kt * V + min(v1, V - 1u))).xyz;              \
+    lambda[s] = s < T ? texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y : 0.0;  \
+    total_weight += lambda[s];                                                        \
+    grad0[s] = vec3(0.0);                                                             \
+    grad1[s] = vec3(0.0);                                                             \
   }
-  if (live) {
-#define STORE(s) \
-  if (s < T) grad_out[((k * T + s) * gp.n_vertices) + v] = vec4(grad[s], 0.0);
-    FOR_EACH_SORT_SLOT(STORE)
+  FOR_EACH_SORT_SLOT(LOAD_FRAME)
+  float energy0 = 0.0, energy1 = 0.0;
+  for (uint c = 0u; c < C; ++c) {
+    vec3 h[SORT_N];
+#define LOAD_CONTACT(s) h[s] = texelFetch(contact_texels, int(min(s, T - 1u) * C + c)).xyz;
+    FOR_EACH_SORT_SLOT(LOAD_CONTACT)
+    energy0 += pair_energy(h, o0, grad0);
+    energy1 += pair_energy(h, o1, grad1);
   }
-  float total = subgroupAdd(live ? gp.sg_scale * energy : 0.0);
+#define STORE(s)                                                                              \
+  if (s < T) {                                                                                \
+    if (v0 < V) grad_out[(k * T + s) * V + v0] = vec4((2.0 * gp.sg_scale) * grad0[s], 0.0);  \
+    if (v1 < V) grad_out[(k * T + s) * V + v1] = vec4((2.0 * gp.sg_scale) * grad1[s], 0.0);  \
+  }
+  FOR_EACH_SORT_SLOT(STORE)
+  float mine = (v0 < V ? energy0 : 0.0) + (v1 < V ? energy1 : 0.0);
+  float total = subgroupAdd(gp.sg_scale * mine);
   uint index = (k * gl_NumWorkGroups.x + gl_WorkGroupID.x) * MAX_SUBGROUPS + gl_SubgroupID;
   if (subgroupElect()) partials[index] = total;
 }

@@ -23,17 +23,25 @@ void main() {
   const float FAR = 3.0e38;
   float d0 = FAR, d1 = FAR, d2 = FAR;
   uint i0 = 0u, i1 = 0u, i2 = 0u;
-  for (uint c = 0u; c < C; ++c) {
-    vec3 e = o - texelFetch(contact_texels, int(t * C + c)).xyz;
-    float d = dot(e, e);
-    bool b0 = d < d0, b1 = d < d1, b2 = d < d2;
-    d2 = b1 ? d1 : (b2 ? d : d2);
-    i2 = b1 ? i1 : (b2 ? c : i2);
-    d1 = b0 ? d0 : (b1 ? d : d1);
-    i1 = b0 ? i0 : (b1 ? c : i1);
-    d0 = b0 ? d : d0;
-    i0 = b0 ? c : i0;
+#define VISIT(cc)                                                  \
+  {                                                                \
+    uint c = cc;                                                   \
+    vec3 e = o - texelFetch(contact_texels, int(t * C + c)).xyz;   \
+    float d = dot(e, e);                                           \
+    bool b0 = d < d0, b1 = d < d1, b2 = d < d2;                    \
+    d2 = b1 ? d1 : (b2 ? d : d2);                                  \
+    i2 = b1 ? i1 : (b2 ? c : i2);                                  \
+    d1 = b0 ? d0 : (b1 ? d : d1);                                  \
+    i1 = b0 ? i0 : (b1 ? c : i1);                                  \
+    d0 = b0 ? d : d0;                                              \
+    i0 = b0 ? c : i0;                                              \
   }
+  uint c4 = 0u;
+  for (; c4 + 8u <= C; c4 += 8u) {
+    VISIT(c4) VISIT(c4 + 1u) VISIT(c4 + 2u) VISIT(c4 + 3u)
+    VISIT(c4 + 4u) VISIT(c4 + 5u) VISIT(c4 + 6u) VISIT(c4 + 7u)
+  }
+  for (; c4 < C; ++c4) VISIT(c4)
   uint near = min(C, 3u);
   uint idx[3] = uint[3](i0, i1, i2);
   float score = 0.0;

@@ -200,7 +200,8 @@ struct GeometryEnergies::Impl {
     const Buffer& posed = buffer("posed", vertices_bytes, MemoryUse::Device);
     const std::uint32_t groups_x = div_up(nv, kGroup);
     const std::size_t max_subgroups = kGroup;  // per workgroup, for any subgroup size
-    const std::size_t sg_partials_n = n * groups_x * max_subgroups;
+    const std::uint32_t sg_groups_x = div_up(nv, 2 * kGroup);  // two vertices per invocation
+    const std::size_t sg_partials_n = n * sg_groups_x * max_subgroups;
     const std::size_t push_partials_n = kt_n * groups_x * max_subgroups;
     const Buffer* sg_grad = nullptr;
     const Buffer* sg_partials = nullptr;
@@ -216,7 +217,7 @@ struct GeometryEnergies::Impl {
       sg_partials = &buffer("sg_partials", sg_partials_n * 4, MemoryUse::Readback);
       stream.fill(*sg_partials, 0, sg_partials_n * 4);
       stream.dispatch(consistency_pipeline(T), {&posed, &pose_buf, &contacts, sg_grad, sg_partials},
-                      &p, groups_x, k_n);
+                      &p, sg_groups_x, k_n);
     }
     if (terms.push) {
       push_grad = &buffer("push_grad", vertices_bytes, MemoryUse::Readback);
@@ -242,7 +243,7 @@ struct GeometryEnergies::Impl {
     }
     if (sg_partials) {
       const float* s = sg_partials->as<float>();
-      const std::size_t per_init = groups_x * max_subgroups;
+      const std::size_t per_init = sg_groups_x * max_subgroups;
       for (std::size_t i = 0; i < sg_partials_n; ++i)
         out.stable_grasp[first + i / per_init] += s[i];
     }
