@@ -10,6 +10,7 @@ add_library(copvk_engine STATIC
   src/tile_layout.cpp
   src/mesh_topology.cpp
   src/geometry_energies.cpp
+  src/culling_bounds.cpp
   $<TARGET_OBJECTS:copvk_shaders>
 )
 add_library(copvk::engine ALIAS copvk_engine)

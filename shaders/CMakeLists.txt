@@ -17,6 +17,7 @@ set(COPVK_SHADERS
   vertex_gradients
   pose_object
   push_energy
+  pull_nearest
   pull_energy
 )
 set(COPVK_SORT_SIZES 8 16 32 64 128)

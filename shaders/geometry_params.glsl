@@ -10,6 +10,8 @@ layout(push_constant) uniform GeometryParams {
   float sg_scale;    // 1 / (T C V): E_SG's mean over (t2, c, v)
   float push_weight; // 0.1
   float pull_weight; // 0.1
+  uint n_fingertip_contacts; // contact vertices of the fingertip regions, which come first
+  uint n_clusters;   // clusters of object vertices for E_pull's nearest-vertex search
 } gp;
 
 // A pose texel block: rows of R | t (T_hand_from_object), then (scale, lambda_f, 0, 0).

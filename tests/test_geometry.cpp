@@ -248,6 +248,71 @@ TEST_CASE("reference gradients match central finite differences", "[geometry]") 
   CHECK(checked == 6);
 }
 
+// E_pull's search visits clusters of object vertices nearest first and skips the rest by
+// their bounding spheres (culling_bounds.h): it must still find the brute-force vertex. A
+// 642-vertex ball makes 21 clusters; contact vertices lie 1 mm to 3 cm off its surface; its last 41
+// vertices repeat earlier ones with other normals, so an exact tie that went to the higher index
+// would move the normal gradient.
+Segment clustered_segment(std::uint32_t seed) {
+  Segment s = random_segment(2, 5, 6, seed);
+  s.object = test::icosphere(3, 0.03f);
+  s.normals.clear();
+  const std::size_t unique = s.object.vertex_count();
+  for (std::size_t v = 0; v < unique; ++v)
+    for (int c = 0; c < 3; ++c) s.normals.push_back(s.object.vertices[3 * v + c] / 0.03f);
+  for (std::size_t v = 0; v < unique; v += 16)
+    for (int c = 0; c < 3; ++c) {
+      s.object.vertices.push_back(s.object.vertices[3 * v + c]);
+      s.normals.push_back(c == 0 ? 1.0f : 0.0f);
+    }
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  std::uniform_real_distribution<float> near(0.001f, 0.005f), far(0.005f, 0.03f);
+  for (std::size_t i = 0; i < s.hand.positions.size(); i += 3) {
+    float d[3] = {n(rng), n(rng), n(rng)};
+    const float len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const float r = 0.03f + (i % 2 ? near(rng) : far(rng));
+    for (int c = 0; c < 3; ++c) s.hand.positions[i + c] = d[c] / len * r;
+  }
+  return s;
+}
+
+TEST_CASE("E_pull's clustered search finds the brute-force nearest vertex", "[geometry]") {
+  SECTION("contact vertices a few millimetres off a posed ball") {
+    const Segment s = clustered_segment(21);
+    const auto ref = reference::geometry_energies(reference_of(s));
+    GeometryEnergies energies(test::context(), s.object.vertices, s.normals);
+    energies.set_hand(s.hand);
+    const GeometryResult gpu = energies.evaluate(s.poses, s.scales, {false, false, true});
+    for (std::size_t k = 0; k < s.scales.size(); ++k)
+      CHECK(relative(gpu.pull[k], ref.pull[k]) <= 1e-4);
+    CHECK(relative_error(gpu.grad_vertices, ref.grad_pull) <= 1e-4);
+    CHECK(relative_error(
+              dense_normal_gradients(gpu, ref.grad_pull_normals.size(), s.object.vertex_count()),
+              ref.grad_pull_normals) <= 1e-4);
+  }
+  SECTION("contact vertices exactly on repeated vertices take the lower index") {
+    Segment s = clustered_segment(22);
+    for (auto& p : s.poses) p = identity();
+    s.scales.assign(s.scales.size(), 1.0f);
+    const std::size_t C = s.hand.contacts(), unique = 642;
+    for (std::uint32_t t = 0; t < s.hand.frames; ++t)
+      for (std::uint32_t r = 0; r < 5; ++r)
+        std::copy_n(&s.object.vertices[3 * (16 * (7 * r + t))], 3,
+                    &s.hand.positions[3 * (t * C + s.hand.region_offsets[r])]);
+    const auto ref = reference::geometry_energies(reference_of(s));
+    GeometryEnergies energies(test::context(), s.object.vertices, s.normals);
+    energies.set_hand(s.hand);
+    const GeometryResult gpu = energies.evaluate(s.poses, s.scales, {false, false, true});
+    REQUIRE(gpu.grad_normals.size() == s.poses.size() * 5);
+    for (const auto& g : gpu.grad_normals) CHECK(g.vertex < unique);
+    CHECK(relative_error(
+              dense_normal_gradients(gpu, ref.grad_pull_normals.size(), s.object.vertex_count()),
+              ref.grad_pull_normals) <= 1e-4);
+    CHECK(relative_error(gpu.grad_vertices, ref.grad_pull) <= 1e-4);
+  }
+}
+
 TEST_CASE("degenerate segments: one frame, no contacts, coincident vertices", "[geometry]") {
   SECTION("T = 1 has E_SG = 0 and no E_SG gradient") {
     Segment s = random_segment(2, 1, 3, 5);

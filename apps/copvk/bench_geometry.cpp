@@ -25,40 +25,57 @@ struct GeometryBenchOptions {
   std::string device;
 };
 
-// A grasp-like hand: C contact vertices in 8 regions on a shell 2-8 mm outside the object's
-// bounding sphere, normals pointing inwards, jittering by 2 mm from frame to frame; poses near
-// identity. Fixed seed.
-HandContacts bench_hand(const io::TriangleMesh& mesh, std::uint32_t frames, std::uint32_t C) {
-  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
-  for (std::size_t i = 0; i < mesh.vertices.size(); i += 3) {
-    Eigen::Vector3f p(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const Eigen::Vector3f centre = (lo + hi) / 2;
-  const float radius = (hi - lo).norm() / 2;
+// A grasp-like hand: C contact vertices in 8 compact regions, as a hand's contact regions are:
+// 5 fingertip patches (8 mm across) spread over one side of the object, 3 palm patches (25 mm)
+// on the other, each around the object vertex that lies farthest in its direction, 2-8 mm off
+// the surface along that vertex's normal, normals pointing at the object and tilting outwards
+// towards a patch's rim as on a curved finger pad; every vertex
+// jittering by 2 mm from frame to frame, frame weights varying as crop focal lengths do.
+// Fixed seed.
+HandContacts bench_hand(const io::TriangleMesh& mesh, std::span<const float> normals,
+                        std::uint32_t frames, std::uint32_t C) {
+  const auto vertex = [&](std::size_t v) {
+    return Eigen::Vector3f(mesh.vertices[3 * v], mesh.vertices[3 * v + 1],
+                           mesh.vertices[3 * v + 2]);
+  };
+  const std::size_t V = mesh.vertices.size() / 3;
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (std::size_t v = 0; v < V; ++v) centre += vertex(v) / float(V);
   std::mt19937 rng(7);
   std::normal_distribution<float> n(0, 1);
   std::uniform_real_distribution<float> gap(0.002f, 0.008f);
   HandContacts hand;
   hand.frames = frames;
   for (std::uint32_t r = 0; r <= 8; ++r) hand.region_offsets.push_back(r * C / 8);
-  std::vector<Eigen::Vector3f> dirs(C);
-  std::vector<float> gaps(C);
-  for (std::uint32_t c = 0; c < C; ++c) {
-    dirs[c] = Eigen::Vector3f(n(rng), n(rng), n(rng)).normalized();
-    gaps[c] = gap(rng);
+  std::vector<Eigen::Vector3f> rest(C), inward(C);
+  for (std::uint32_t r = 0; r < 8; ++r) {
+    const bool fingertip = r < 5;
+    const float azimuth = fingertip ? (float(r) - 2.0f) * 0.5f : 3.1416f + (float(r) - 6.0f) * 0.6f;
+    const Eigen::Vector3f axis(std::cos(azimuth), std::sin(azimuth), fingertip ? 0.2f : -0.2f);
+    std::size_t anchor = 0;
+    for (std::size_t v = 1; v < V; ++v)
+      if ((vertex(v) - centre).dot(axis) > (vertex(anchor) - centre).dot(axis)) anchor = v;
+    const Eigen::Vector3f normal =
+        Eigen::Vector3f(normals[3 * anchor], normals[3 * anchor + 1], normals[3 * anchor + 2])
+            .normalized();
+    const float patch = fingertip ? 0.004f : 0.0125f;
+    for (std::uint32_t c = hand.region_offsets[r]; c < hand.region_offsets[r + 1]; ++c) {
+      Eigen::Vector3f spread = patch * Eigen::Vector3f(n(rng), n(rng), n(rng));
+      spread -= spread.dot(normal) * normal;
+      rest[c] = vertex(anchor) + spread + gap(rng) * normal;
+      // Curved pads: normals tilt with the distance from the patch centre, up to ~40 degrees.
+      inward[c] = (-normal + spread / (1.5f * patch)).normalized();
+    }
   }
   for (std::uint32_t t = 0; t < frames; ++t) {
     for (std::uint32_t c = 0; c < C; ++c) {
-      const Eigen::Vector3f p =
-          centre + dirs[c] * (radius + gaps[c]) + 0.002f * Eigen::Vector3f(n(rng), n(rng), n(rng));
+      const Eigen::Vector3f p = rest[c] + 0.002f * Eigen::Vector3f(n(rng), n(rng), n(rng));
       for (int i = 0; i < 3; ++i) {
         hand.positions.push_back(p[i]);
-        hand.normals.push_back(-dirs[c][i]);
+        hand.normals.push_back(inward[c][i]);
       }
     }
-    hand.frame_weights.push_back(500.0f);
+    hand.frame_weights.push_back(500.0f + 100.0f * std::sin(0.3f * float(t)));
   }
   return hand;
 }
@@ -74,7 +91,7 @@ void run(const GeometryBenchOptions& o) {
   std::mt19937 rng(3);
   std::normal_distribution<float> n(0, 1);
   for (std::uint32_t T : o.frames) {
-    energies.set_hand(bench_hand(mesh, T, o.contacts));
+    energies.set_hand(bench_hand(mesh, normals, T, o.contacts));
     std::vector<std::array<float, 16>> poses(std::size_t(o.inits) * T);
     for (auto& p : poses) {
       const Eigen::Matrix3f R =

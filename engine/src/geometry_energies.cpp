@@ -10,6 +10,7 @@
 #include "copvk/engine/command_stream.h"
 #include "copvk/engine/compute_pipeline.h"
 #include "copvk/engine/error.h"
+#include "culling_bounds.h"
 #include "render_checks.h"
 
 namespace copvk {
@@ -19,13 +20,15 @@ namespace {
 struct GeometryParams {
   std::uint32_t n_inits, n_frames, n_vertices, n_contacts, n_fingertips;
   float sg_scale, push_weight, pull_weight;
+  std::uint32_t n_fingertip_contacts, n_clusters;
 };
-static_assert(sizeof(GeometryParams) == 32);
+static_assert(sizeof(GeometryParams) == 40);
 
-constexpr std::uint32_t kGroup = 64;      // local_size_x of the geometry shaders
-constexpr std::uint32_t kPoseTexels = 4;  // POSE_TEXELS
-constexpr std::uint32_t kPullTexels = 3;  // vec4 per pull_energy invocation
-constexpr float kPhysicalWeight = 0.1f;   // SPEC.md: E_push and E_pull weights
+constexpr std::uint32_t kGroup = 64;        // local_size_x of the geometry shaders
+constexpr std::uint32_t kPoseTexels = 4;    // POSE_TEXELS
+constexpr std::uint32_t kPullTexels = 3;    // vec4 per pull_energy and pull_nearest invocation
+constexpr std::uint32_t kClusterSize = 32;  // object vertices per cluster of E_pull's search
+constexpr float kPhysicalWeight = 0.1f;     // SPEC.md: E_push and E_pull weights
 constexpr VkFormat kF4 = VK_FORMAT_R32G32B32A32_SFLOAT, kU1 = VK_FORMAT_R32_UINT;
 
 std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
@@ -54,13 +57,22 @@ Buffer upload_vec4(const Context& c, std::span<const float> xyz) {
   return b;
 }
 
+template <typename T>
+Buffer upload(const Context& c, const std::vector<T>& values) {
+  Buffer b(c, std::max<std::size_t>(values.size() * sizeof(T), 16), MemoryUse::Upload);
+  std::memcpy(b.mapped(), values.data(), values.size() * sizeof(T));
+  return b;
+}
+
 }  // namespace
 
 struct GeometryEnergies::Impl {
   const Context& ctx;
   std::uint32_t nv;
   Buffer vertices, normals;
-  ComputePipeline pose, push, pull;
+  VertexClusters clusters;
+  Buffer cluster_spheres, cluster_offsets, cluster_members;
+  ComputePipeline pose, push, pull_nearest, pull;
   std::map<std::uint32_t, std::unique_ptr<ComputePipeline>> consistency;  // by sort size
   CommandStream stream;
 
@@ -73,11 +85,16 @@ struct GeometryEnergies::Impl {
         nv(static_cast<std::uint32_t>(v.size() / 3)),
         vertices(upload_vec4(c, v)),
         normals(upload_vec4(c, n)),
-        pose(c, "pose_object", 3, sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}}),
+        clusters(cluster_vertices(v, kClusterSize)),
+        cluster_spheres(upload(c, clusters.spheres)),
+        cluster_offsets(upload(c, clusters.offsets)),
+        cluster_members(upload(c, clusters.order)),
+        pose(c, "pose_object", 5, sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
         push(c, "push_energy", 6, sizeof(GeometryParams), {},
              {{0, kF4}, {1, kF4}, {2, kF4}, {3, kF4}}),
-        pull(c, "pull_energy", 6, sizeof(GeometryParams), {},
-             {{0, kF4}, {1, kF4}, {2, kF4}, {3, kF4}, {4, kU1}}),
+        pull_nearest(c, "pull_nearest", 8, sizeof(GeometryParams), {},
+                     {{0, kF4}, {1, kF4}, {2, kF4}, {3, kF4}, {4, kF4}, {5, kU1}, {6, kF4}}),
+        pull(c, "pull_energy", 4, sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
         stream(c) {}
 
   const ComputePipeline& consistency_pipeline(std::uint32_t frames) {
@@ -186,7 +203,9 @@ struct GeometryEnergies::Impl {
                      R,
                      C > 0 ? 1.0f / (float(T) * float(C) * float(nv)) : 0.0f,
                      kPhysicalWeight,
-                     kPhysicalWeight};
+                     kPhysicalWeight,
+                     hand.region_offsets[R],
+                     static_cast<std::uint32_t>(clusters.offsets.size() - 1)};
 
     const Buffer& pose_buf = buffer("poses", kt_n * kPoseTexels * 16, MemoryUse::Upload);
     float* pb = pose_buf.as<float>();
@@ -198,6 +217,7 @@ struct GeometryEnergies::Impl {
     }
     const std::size_t vertices_bytes = kt_n * nv * 16;
     const Buffer& posed = buffer("posed", vertices_bytes, MemoryUse::Device);
+    const Buffer& posed_clustered = buffer("posed_clustered", vertices_bytes, MemoryUse::Device);
     const std::uint32_t groups_x = div_up(nv, kGroup);
     const std::size_t max_subgroups = kGroup;  // per workgroup, for any subgroup size
     const std::uint32_t sg_groups_x = div_up(nv, 2 * kGroup);  // two vertices per invocation
@@ -210,8 +230,8 @@ struct GeometryEnergies::Impl {
     const Buffer* pull_out = nullptr;
 
     stream.begin();
-    stream.dispatch(pose, {&vertices, &pose_buf, &posed}, &p, groups_x,
-                    static_cast<std::uint32_t>(kt_n));
+    stream.dispatch(pose, {&vertices, &pose_buf, &cluster_members, &posed, &posed_clustered}, &p,
+                    groups_x, static_cast<std::uint32_t>(kt_n));
     if (terms.stable_grasp) {
       sg_grad = &buffer("sg_grad", vertices_bytes, MemoryUse::Readback);
       sg_partials = &buffer("sg_partials", sg_partials_n * 4, MemoryUse::Readback);
@@ -228,8 +248,16 @@ struct GeometryEnergies::Impl {
                       &p, groups_x, static_cast<std::uint32_t>(kt_n));
     }
     if (terms.pull && R > 0) {
+      const std::uint32_t F = p.n_fingertip_contacts;
+      const Buffer& nearest =
+          buffer("pull_nearest", kt_n * F * kPullTexels * 16, MemoryUse::Device);
       pull_out = &buffer("pull_out", kt_n * R * kPullTexels * 16, MemoryUse::Readback);
-      stream.dispatch(pull, {&posed, &pose_buf, &contacts, &normals, &region_offsets, pull_out}, &p,
+      if (F > 0)
+        stream.dispatch(pull_nearest,
+                        {&posed, &pose_buf, &contacts, &normals, &cluster_spheres, &cluster_offsets,
+                         &posed_clustered, &nearest},
+                        &p, div_up(F, kGroup), static_cast<std::uint32_t>(kt_n));
+      stream.dispatch(pull, {&nearest, &pose_buf, &region_offsets, pull_out}, &p,
                       div_up(kt_n * R, kGroup));
     }
     stream.submit_and_wait();
@@ -261,6 +289,9 @@ struct GeometryEnergies::Impl {
         if (e[2] == 0.0f) continue;  // empty region
         std::uint32_t v;
         std::memcpy(&v, &e[1], 4);
+        if (v >= nv)
+          fail_device("geometry energies: E_pull's search returned object vertex " +
+                      std::to_string(v) + " of " + std::to_string(nv));
         for (int c = 0; c < 3; ++c) grad[(kt * nv + v) * 3 + c] += e[4 + c];
         out.grad_normals.push_back(
             {static_cast<std::uint32_t>(first * T + kt), v, {e[8], e[9], e[10]}});
