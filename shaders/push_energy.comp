@@ -6,6 +6,7 @@
 // flows through the score only: -(0.1 lambda_f / V) mean_i n_i where score <= 0 (where PyTorch's
 // clamp_max passes it). Fewer than 3 contact vertices: the mean is over those there are.
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_ballot : require
 #include "geometry_params.glsl"
 layout(local_size_x = 64) in;
 layout(binding = 0) uniform samplerBuffer posed_texels;
@@ -15,50 +16,80 @@ layout(binding = 3) uniform samplerBuffer contact_normal_texels;
 layout(std430, binding = 4) writeonly buffer Grad { vec4 grad_out[]; };
 layout(std430, binding = 5) writeonly buffer Partials { float partials[]; };
 
-void main() {
-  uint v = gl_GlobalInvocationID.x, kt = gl_GlobalInvocationID.y;
-  bool live = v < gp.n_vertices;
-  uint C = gp.n_contacts, t = kt % gp.n_frames;
-  vec3 o = texelFetch(posed_texels, int(kt * gp.n_vertices + min(v, gp.n_vertices - 1u))).xyz;
-  const float FAR = 3.0e38;
-  float d0 = FAR, d1 = FAR, d2 = FAR;
-  uint i0 = 0u, i1 = 0u, i2 = 0u;
-#define VISIT(cc)                                                  \
-  {                                                                \
-    uint c = cc;                                                   \
-    vec3 e = o - texelFetch(contact_texels, int(t * C + c)).xyz;   \
-    float d = dot(e, e);                                           \
-    bool b0 = d < d0, b1 = d < d1, b2 = d < d2;                    \
-    d2 = b1 ? d1 : (b2 ? d : d2);                                  \
-    i2 = b1 ? i1 : (b2 ? c : i2);                                  \
-    d1 = b0 ? d0 : (b1 ? d : d1);                                  \
-    i1 = b0 ? i0 : (b1 ? c : i1);                                  \
-    d0 = b0 ? d : d0;                                              \
-    i0 = b0 ? c : i0;                                              \
-  }
-  uint c4 = 0u;
-  for (; c4 + 8u <= C; c4 += 8u) {
-    VISIT(c4) VISIT(c4 + 1u) VISIT(c4 + 2u) VISIT(c4 + 3u)
-    VISIT(c4 + 4u) VISIT(c4 + 5u) VISIT(c4 + 6u) VISIT(c4 + 7u)
-  }
-  for (; c4 < C; ++c4) VISIT(c4)
-  uint near = min(C, 3u);
-  uint idx[3] = uint[3](i0, i1, i2);
+struct Nearest3 {
+  float d0, d1, d2;
+  uint i0, i1, i2;
+};
+
+void visit(inout Nearest3 n, vec3 o, vec3 h, uint c) {
+  vec3 e = o - h;
+  float d = dot(e, e);
+  bool b0 = d < n.d0, b1 = d < n.d1, b2 = d < n.d2;
+  n.d2 = b1 ? n.d1 : (b2 ? d : n.d2);
+  n.i2 = b1 ? n.i1 : (b2 ? c : n.i2);
+  n.d1 = b0 ? n.d0 : (b1 ? d : n.d1);
+  n.i1 = b0 ? n.i0 : (b1 ? c : n.i1);
+  n.d0 = b0 ? d : n.d0;
+  n.i0 = b0 ? c : n.i0;
+}
+
+// E_push of one posed vertex o from its 3 nearest contact vertices; dE/do into grad.
+float push_of(vec3 o, Nearest3 n, uint kt, uint t, out vec3 grad) {
+  uint C = gp.n_contacts, near = min(C, 3u);
+  uint idx[3] = uint[3](n.i0, n.i1, n.i2);
   float score = 0.0;
   vec3 normal_sum = vec3(0.0);
   for (uint i = 0u; i < near; ++i) {
     int at = int(t * C + idx[i]);
-    vec3 n = texelFetch(contact_normal_texels, at).xyz;
-    score += dot(o - texelFetch(contact_texels, at).xyz, n);
-    normal_sum += n;
+    vec3 nh = texelFetch(contact_normal_texels, at).xyz;
+    score += dot(o - texelFetch(contact_texels, at).xyz, nh);
+    normal_sum += nh;
   }
   float lambda = texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y;
   float w = gp.push_weight * lambda / float(gp.n_vertices);
   float inv_near = near > 0u ? 1.0 / float(near) : 0.0;
   score *= inv_near;
   bool pushing = near > 0u && score <= 0.0;
-  if (live) grad_out[kt * gp.n_vertices + v] = vec4(pushing ? -w * inv_near * normal_sum : vec3(0.0), 0.0);
-  float total = subgroupAdd(live && pushing ? -w * score : 0.0);
+  grad = pushing ? -w * inv_near * normal_sum : vec3(0.0);
+  return pushing ? -w * score : 0.0;
+}
+
+// Two object vertices per invocation share each contact vertex's fetch.
+void main() {
+  uint kt = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
+  uint v0 = 2u * gl_GlobalInvocationID.x, v1 = v0 + 1u;
+  uint t = kt % gp.n_frames;
+  vec3 o0 = texelFetch(posed_texels, int(kt * V + min(v0, V - 1u))).xyz;
+  vec3 o1 = texelFetch(posed_texels, int(kt * V + min(v1, V - 1u))).xyz;
+  const float FAR = 3.0e38;
+  Nearest3 n0 = Nearest3(FAR, FAR, FAR, 0u, 0u, 0u), n1 = n0;
+#define VISIT(cc)                                                 \
+  {                                                               \
+    vec3 h = texelFetch(contact_texels, int(t * C + (cc))).xyz;   \
+    visit(n0, o0, h, cc);                                         \
+    visit(n1, o1, h, cc);                                         \
+  }
+  uint c4 = 0u;
+  if (gl_SubgroupSize >= 8u) {
+    // Each of 8 lanes fetches one of the next 8 contact vertices for the whole subgroup.
+    for (; c4 + 8u <= C; c4 += 8u) {
+      vec3 mine = texelFetch(contact_texels, int(t * C + c4 + (gl_SubgroupInvocationID & 7u))).xyz;
+#define SHARED_VISIT(j)                          \
+  {                                              \
+    vec3 h = subgroupBroadcast(mine, j);         \
+    visit(n0, o0, h, c4 + j);                    \
+    visit(n1, o1, h, c4 + j);                    \
+  }
+      SHARED_VISIT(0u) SHARED_VISIT(1u) SHARED_VISIT(2u) SHARED_VISIT(3u)
+      SHARED_VISIT(4u) SHARED_VISIT(5u) SHARED_VISIT(6u) SHARED_VISIT(7u)
+    }
+  }
+  for (; c4 < C; ++c4) VISIT(c4)
+  vec3 g0, g1;
+  float e0 = push_of(o0, n0, kt, t, g0), e1 = push_of(o1, n1, kt, t, g1);
+  if (v0 < V) grad_out[kt * V + v0] = vec4(g0, 0.0);
+  if (v1 < V) grad_out[kt * V + v1] = vec4(g1, 0.0);
+  float total = subgroupAdd((v0 < V ? e0 : 0.0) + (v1 < V ? e1 : 0.0));
   uint index = (kt * gl_NumWorkGroups.x + gl_WorkGroupID.x) * MAX_SUBGROUPS + gl_SubgroupID;
   if (subgroupElect()) partials[index] = total;
 }

@@ -220,9 +220,9 @@ struct GeometryEnergies::Impl {
     const Buffer& posed_clustered = buffer("posed_clustered", vertices_bytes, MemoryUse::Device);
     const std::uint32_t groups_x = div_up(nv, kGroup);
     const std::size_t max_subgroups = kGroup;  // per workgroup, for any subgroup size
-    const std::uint32_t sg_groups_x = div_up(nv, 2 * kGroup);  // two vertices per invocation
-    const std::size_t sg_partials_n = n * sg_groups_x * max_subgroups;
-    const std::size_t push_partials_n = kt_n * groups_x * max_subgroups;
+    const std::uint32_t pair_groups_x = div_up(nv, 2 * kGroup);  // two vertices per invocation
+    const std::size_t sg_partials_n = n * pair_groups_x * max_subgroups;
+    const std::size_t push_partials_n = kt_n * pair_groups_x * max_subgroups;
     const Buffer* sg_grad = nullptr;
     const Buffer* sg_partials = nullptr;
     const Buffer* push_grad = nullptr;
@@ -237,7 +237,7 @@ struct GeometryEnergies::Impl {
       sg_partials = &buffer("sg_partials", sg_partials_n * 4, MemoryUse::Readback);
       stream.fill(*sg_partials, 0, sg_partials_n * 4);
       stream.dispatch(consistency_pipeline(T), {&posed, &pose_buf, &contacts, sg_grad, sg_partials},
-                      &p, sg_groups_x, k_n);
+                      &p, pair_groups_x, k_n);
     }
     if (terms.push) {
       push_grad = &buffer("push_grad", vertices_bytes, MemoryUse::Readback);
@@ -245,7 +245,7 @@ struct GeometryEnergies::Impl {
       stream.fill(*push_partials, 0, push_partials_n * 4);
       stream.dispatch(push,
                       {&posed, &pose_buf, &contacts, &contact_normals, push_grad, push_partials},
-                      &p, groups_x, static_cast<std::uint32_t>(kt_n));
+                      &p, pair_groups_x, static_cast<std::uint32_t>(kt_n));
     }
     if (terms.pull && R > 0) {
       const std::uint32_t F = p.n_fingertip_contacts;
@@ -271,13 +271,13 @@ struct GeometryEnergies::Impl {
     }
     if (sg_partials) {
       const float* s = sg_partials->as<float>();
-      const std::size_t per_init = sg_groups_x * max_subgroups;
+      const std::size_t per_init = pair_groups_x * max_subgroups;
       for (std::size_t i = 0; i < sg_partials_n; ++i)
         out.stable_grasp[first + i / per_init] += s[i];
     }
     if (push_partials) {
       const float* s = push_partials->as<float>();
-      const std::size_t per_init = std::size_t(T) * groups_x * max_subgroups;
+      const std::size_t per_init = std::size_t(T) * pair_groups_x * max_subgroups;
       for (std::size_t i = 0; i < push_partials_n; ++i) out.push[first + i / per_init] += s[i];
     }
     if (pull_out) {
