@@ -11,7 +11,7 @@
 // The sort is a sorting network in registers (constant indices only: lavapipe turns a per-lane
 // array index into memory traffic); its recorded swaps, replayed backwards, take the gradient
 // back to frame order. SORT_N >= T comes from the variant (sorting_network_N.glsl); slots from T
-// on are padding, which sorts last and stays there.
+// on would be padding, which sorts last and stays there.
 #extension GL_KHR_shader_subgroup_arithmetic : require
 #include "geometry_params.glsl"
 #if SORT_N_VARIANT == 8
@@ -34,7 +34,9 @@ layout(std430, binding = 4) writeonly buffer Partials { float partials[]; };
 
 const float PADDING = 3.0e38;
 
-uint T;
+// T, a specialization constant: slots from T on and the comparators that reach them (no-ops,
+// since padding stays last) compile away.
+layout(constant_id = 0) const uint T = SORT_N;
 float lambda[SORT_N];
 float total_weight;
 
@@ -51,7 +53,7 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
   }
   FOR_EACH_SORT_SLOT(LOAD_PAIR)
 #define CE(a, b, n)                 \
-  {                                 \
+  if (b < T) {                      \
     bool swap = x[a] > x[b];        \
     swapped[n] = swap;              \
     float lo = min(x[a], x[b]);     \
@@ -108,7 +110,7 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
   if (s < T) energy += (x[s] - base) * g[s];
   FOR_EACH_SORT_SLOT(ENERGY)
 #define CE(a, b, n)   \
-  if (swapped[n]) {   \
+  if (b < T && swapped[n]) {   \
     float ga = g[a];  \
     g[a] = g[b];      \
     g[b] = ga;        \
@@ -124,7 +126,6 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
 void main() {
   uint k = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
   uint v0 = 2u * gl_GlobalInvocationID.x, v1 = v0 + 1u;
-  T = gp.n_frames;
   vec3 o0[SORT_N], o1[SORT_N], grad0[SORT_N], grad1[SORT_N];
   total_weight = 0.0;
 #define LOAD_FRAME(s)                                                                 \

@@ -73,7 +73,7 @@ struct GeometryEnergies::Impl {
   VertexClusters clusters;
   Buffer cluster_spheres, cluster_offsets, cluster_members;
   ComputePipeline pose, push, pull_nearest, pull;
-  std::map<std::uint32_t, std::unique_ptr<ComputePipeline>> consistency;  // by sort size
+  std::map<std::uint32_t, std::unique_ptr<ComputePipeline>> consistency;  // by T
   CommandStream stream;
 
   HandContacts hand;
@@ -98,12 +98,12 @@ struct GeometryEnergies::Impl {
         stream(c) {}
 
   const ComputePipeline& consistency_pipeline(std::uint32_t frames) {
-    const std::uint32_t n = sort_size(frames);
-    auto& slot = consistency[n];
+    auto& slot = consistency[frames];
     if (!slot)
-      slot = std::make_unique<ComputePipeline>(ctx, "contact_consistency_" + std::to_string(n), 5,
-                                               sizeof(GeometryParams), std::vector<std::uint32_t>{},
-                                               TexelBindings{{0, kF4}, {1, kF4}, {2, kF4}});
+      slot = std::make_unique<ComputePipeline>(
+          ctx, "contact_consistency_" + std::to_string(sort_size(frames)), 5,
+          sizeof(GeometryParams), std::vector<std::uint32_t>{frames},
+          TexelBindings{{0, kF4}, {1, kF4}, {2, kF4}});
     return *slot;
   }
 
