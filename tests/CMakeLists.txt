@@ -20,7 +20,8 @@ add_executable(copvk_tests
   test_io.cpp
   test_io_data.cpp
   test_geometry.cpp
-  test_pose_gradients.cpp)
+  test_pose_gradients.cpp
+  test_segment_energies.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)

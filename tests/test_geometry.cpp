@@ -384,6 +384,10 @@ TEST_CASE("bad geometry input is rejected with clear errors", "[geometry][errors
                     Contains("scale of init 0"));
   CHECK_THROWS_WITH(energies.evaluate(std::span(s.poses).first(2), s.scales),
                     Contains("expected K x T = 3"));
+  GeometryTerms negative;
+  negative.physical_weight = -0.5f;
+  CHECK_THROWS_WITH(energies.evaluate(s.poses, s.scales, negative),
+                    Contains("term weights must be finite numbers >= 0"));
   std::vector<float> nan_vertices = s.object.vertices;
   nan_vertices[4] = std::numeric_limits<float>::quiet_NaN();
   CHECK_THROWS_WITH(GeometryEnergies(test::context(), nan_vertices, s.normals),

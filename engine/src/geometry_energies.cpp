@@ -171,6 +171,9 @@ struct GeometryEnergies::Impl {
       if (!(std::isfinite(scales[k]) && scales[k] > 0))
         fail_input("geometry energies: scale of init " + std::to_string(k) +
                    " must be a positive finite number");
+    for (float w : {terms.stable_grasp_weight, terms.physical_weight})
+      if (!(std::isfinite(w) && w >= 0))
+        fail_input("geometry energies: term weights must be finite numbers >= 0");
 
     GeometryResult out;
     out.stable_grasp.assign(K, 0.0);
@@ -201,9 +204,9 @@ struct GeometryEnergies::Impl {
                      nv,
                      C,
                      R,
-                     C > 0 ? 1.0f / (float(T) * float(C) * float(nv)) : 0.0f,
-                     kPhysicalWeight,
-                     kPhysicalWeight,
+                     C > 0 ? terms.stable_grasp_weight / (float(T) * float(C) * float(nv)) : 0.0f,
+                     kPhysicalWeight * terms.physical_weight,
+                     kPhysicalWeight * terms.physical_weight,
                      hand.region_offsets[R],
                      static_cast<std::uint32_t>(clusters.offsets.size() - 1)};
 

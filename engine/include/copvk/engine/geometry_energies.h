@@ -29,6 +29,10 @@ struct GeometryTerms {
   bool stable_grasp = true;  // E_SG (SPEC.md: off in unstable segments by default)
   bool push = true;
   bool pull = true;
+  // Multipliers on top of SPEC.md's weights (1 for E_SG, 0.1 for E_push and E_pull), applied
+  // to the energies and their gradients alike.
+  float stable_grasp_weight = 1.0f;
+  float physical_weight = 1.0f;  // E_push and E_pull
 };
 
 struct GeometryResult {
