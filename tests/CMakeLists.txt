@@ -19,6 +19,7 @@ add_executable(copvk_tests
   test_tile_layout.cpp
   test_io.cpp
   test_io_data.cpp
+  test_npy.cpp
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp)

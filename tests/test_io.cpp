@@ -20,66 +20,16 @@
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "io/triangle_mesh.h"
+#include "support/files.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 using copvk::io::TriangleMesh;
+using copvk::test::error_message;
+using copvk::test::read_file;
+using copvk::test::TempDir;
 
 namespace {
-
-// A fresh directory, removed with its contents at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("copvk_io_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
-  fs::path write(const std::string& name, const std::string& content) const {
-    const fs::path file = path_ / name;
-    std::ofstream(file, std::ios::binary) << content;
-    return file;
-  }
-
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(path_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    return names;
-  }
-
- private:
-  fs::path path_;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
-
-// The message of the copvk::Error that `f` throws, so tests can check what it names.
-std::string error_message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const copvk::Error& e) {
-    CHECK(e.kind() == copvk::ErrorKind::InvalidInput);
-    return e.what();
-  }
-  FAIL("expected a copvk::Error");
-  return {};
-}
 
 std::vector<float> vertex(const TriangleMesh& mesh, std::size_t i) {
   return {mesh.vertices[3 * i], mesh.vertices[3 * i + 1], mesh.vertices[3 * i + 2]};

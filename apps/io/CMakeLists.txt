@@ -11,7 +11,8 @@ add_library(copvk_io STATIC
   image_io.cpp
   load_mesh.cpp
   mesh_gltf.cpp
-  mesh_obj.cpp)
+  mesh_obj.cpp
+  npy.cpp)
 add_library(copvk::io ALIAS copvk_io)
 target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # tinygltf is compiled from its header in mesh_gltf.cpp (TINYGLTF_IMPLEMENTATION), without

@@ -1,0 +1,30 @@
+#pragma once
+// NumPy .npy arrays (format versions 1-3): little-endian float32, float64, int32 or int64 in C
+// order. Anything else (big-endian, Fortran order, other types, object arrays) is a clear error
+// naming the file.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace copvk::io {
+
+enum class NpyType { Float32, Float64, Int32, Int64 };
+
+struct NpyArray {
+  NpyType type = NpyType::Float64;
+  std::vector<std::size_t> shape;
+  std::vector<double> values;  // C order, converted to double (int64 beyond 2^53 loses digits)
+
+  std::size_t size() const;
+  // "(F, V, 3)" as NumPy prints a shape.
+  std::string shape_text() const;
+};
+
+NpyArray read_npy(const std::filesystem::path& path);
+
+// Writes `values` (C order) as float32 or float64 with the given shape, atomically.
+void write_npy(const std::filesystem::path& path, const std::vector<std::size_t>& shape,
+               const std::vector<double>& values, NpyType type = NpyType::Float32);
+
+}  // namespace copvk::io

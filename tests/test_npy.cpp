@@ -1,0 +1,119 @@
+// The .npy reader and writer, on files written here byte by byte as NumPy lays them out.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "io/npy.h"
+#include "support/files.h"
+
+using namespace copvk;
+using Catch::Matchers::Contains;
+using test::error_message;
+using test::TempDir;
+
+namespace {
+
+// A version-1 .npy file with the given header dict and raw data, padded as NumPy pads it.
+std::string npy_bytes(const std::string& dict, const std::string& data, int version = 1) {
+  std::string header = dict;
+  const std::size_t prefix = version == 1 ? 10 : 12;
+  while ((prefix + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  std::string out = "\x93NUMPY";
+  out += static_cast<char>(version);
+  out += '\0';
+  const std::uint32_t n = static_cast<std::uint32_t>(header.size());
+  out += static_cast<char>(n & 0xff);
+  out += static_cast<char>((n >> 8) & 0xff);
+  if (version > 1) {
+    out += static_cast<char>((n >> 16) & 0xff);
+    out += static_cast<char>(n >> 24);
+  }
+  return out + header + data;
+}
+
+template <typename T>
+std::string raw(std::initializer_list<T> values) {
+  std::string s;
+  for (T v : values) s.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE(".npy: float32 and float64 round trips keep shape and values", "[io]") {
+  TempDir dir;
+  const std::vector<double> values = {0.5, -1.25, 3.0, 1e-3, 7.0, -0.0};
+  for (auto type : {io::NpyType::Float32, io::NpyType::Float64}) {
+    io::write_npy(dir / "a.npy", {2, 1, 3}, values, type);
+    const io::NpyArray a = io::read_npy(dir / "a.npy");
+    CHECK(a.type == type);
+    CHECK(a.shape == std::vector<std::size_t>{2, 1, 3});
+    CHECK(a.shape_text() == "(2, 1, 3)");
+    for (std::size_t i = 0; i < values.size(); ++i)
+      CHECK(a.values[i] == Approx(values[i]).epsilon(type == io::NpyType::Float32 ? 1e-7 : 0));
+  }
+  io::write_npy(dir / "empty.npy", {0, 4, 4}, {});
+  CHECK(io::read_npy(dir / "empty.npy").size() == 0);
+  io::write_npy(dir / "one.npy", {3}, {1, 2, 3});
+  CHECK(io::read_npy(dir / "one.npy").shape_text() == "(3,)");
+  CHECK(dir.entries().size() == 3);  // no temporary files left behind
+}
+
+TEST_CASE(".npy: int32, int64, format version 2 and NaN as NumPy writes them", "[io]") {
+  TempDir dir;
+  dir.write("i4.npy", npy_bytes("{'descr': '<i4', 'fortran_order': False, 'shape': (3,), }",
+                                raw<std::int32_t>({-7, 0, 2147483647})));
+  const auto i4 = io::read_npy(dir / "i4.npy");
+  CHECK(i4.type == io::NpyType::Int32);
+  CHECK(i4.values == std::vector<double>{-7, 0, 2147483647});
+  dir.write("i8.npy", npy_bytes("{'descr': '<i8', 'fortran_order': False, 'shape': (1, 2), }",
+                                raw<std::int64_t>({-5, 1ll << 40}), 2));
+  const auto i8 = io::read_npy(dir / "i8.npy");
+  CHECK(i8.shape == std::vector<std::size_t>{1, 2});
+  CHECK(i8.values == std::vector<double>{-5, double(1ll << 40)});
+  dir.write("nan.npy", npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2,), }",
+                                 raw<float>({std::nanf(""), 1.5f})));
+  const auto nan = io::read_npy(dir / "nan.npy");
+  CHECK(std::isnan(nan.values[0]));
+  CHECK(nan.values[1] == 1.5);
+}
+
+TEST_CASE(".npy: what the reader rejects, by name", "[io]") {
+  TempDir dir;
+  const std::string f4 = raw<float>({1, 2});
+  dir.write("big.npy", npy_bytes("{'descr': '>f4', 'fortran_order': False, 'shape': (2,), }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "big.npy"); }),
+             Contains("big.npy") && Contains("'>f4'") && Contains("little-endian float32"));
+  dir.write("obj.npy", npy_bytes("{'descr': '|O', 'fortran_order': False, 'shape': (2,), }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "obj.npy"); }), Contains("'|O'"));
+  dir.write("f16.npy", npy_bytes("{'descr': '<f2', 'fortran_order': False, 'shape': (2,), }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "f16.npy"); }), Contains("'<f2'"));
+  dir.write("fortran.npy",
+            npy_bytes("{'descr': '<f4', 'fortran_order': True, 'shape': (1, 2), }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "fortran.npy"); }),
+             Contains("fortran.npy") && Contains("Fortran order"));
+  dir.write("short.npy",
+            npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (3,), }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "short.npy"); }),
+             Contains("holds 8 bytes of data; shape (3,) needs 12"));
+  dir.write("long.npy", npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (1,), }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "long.npy"); }),
+             Contains("holds 8 bytes of data; shape (1,) needs 4"));
+  dir.write("badshape.npy",
+            npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2, x), }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "badshape.npy"); }),
+             Contains("'x', not a dimension"));
+  dir.write("noshape.npy", npy_bytes("{'descr': '<f4', 'fortran_order': False, }", f4));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "noshape.npy"); }),
+             Contains("no 'shape' entry"));
+  dir.write("text.npy", "just text");
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "text.npy"); }), Contains("not a .npy file"));
+  dir.write("v9.npy",
+            npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2,), }", f4, 9));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "v9.npy"); }), Contains("format version 9"));
+  CHECK_THAT(error_message([&] { io::read_npy(dir / "missing.npy"); }),
+             Contains("missing.npy") && Contains("cannot open"));
+}
