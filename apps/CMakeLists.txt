@@ -1,4 +1,5 @@
 add_subdirectory(io)
+add_subdirectory(hit)
 if(COPVK_BUILD_APPS)
   add_subdirectory(copvk)
 endif()

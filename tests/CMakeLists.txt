@@ -11,6 +11,7 @@ add_executable(copvk_tests
   test_main.cpp
   support/test_context.cpp
   support/scenes.cpp
+  support/hit_fixture.cpp
   test_silhouette_forward.cpp
   test_silhouette_backward.cpp
   test_dense_mesh.cpp
@@ -20,6 +21,7 @@ add_executable(copvk_tests
   test_io.cpp
   test_io_data.cpp
   test_npy.cpp
+  test_hit_bundle.cpp
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp)
@@ -27,7 +29,7 @@ add_executable(copvk_tests
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
 find_package(nlohmann_json CONFIG REQUIRED)
-target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io Catch2::Catch2
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit Catch2::Catch2
                       nlohmann_json::nlohmann_json)
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).

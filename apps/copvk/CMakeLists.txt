@@ -7,8 +7,9 @@ add_executable(copvk
   cmd_devices.cpp
   cmd_render.cpp
   cmd_bench.cpp
-  bench_geometry.cpp)
-target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+  bench_geometry.cpp
+  cmd_validate.cpp)
+target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj")
 target_compile_options(copvk PRIVATE -Wall -Wextra)

@@ -42,5 +42,8 @@ run 2 "no usable device name contains" devices --device no-such-gpu
 [ -e "$dir/x.png" ] && fail "a failed command wrote its output"
 run 0 '"images_per_s_forward_backward"' bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1
 run 0 '"stable_grasp_ms"' bench geometry --mesh "$mesh" --frames 3,9 --inits 2 --contacts 16 --repeat 1
+run 2 "does not exist" validate "$dir/no-bundle"
+mkdir -p "$dir/v2" && echo '{"copvk_hit": 2}' >"$dir/v2/hit.json"
+run 2 "format version 2 is not supported" validate "$dir/v2"
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))

@@ -1,0 +1,11 @@
+# copvk_hit: the HIT bundle format (docs/format.md): loading and validation.
+find_package(nlohmann_json CONFIG REQUIRED)
+add_library(copvk_hit STATIC
+  problems.cpp
+  json_fields.cpp
+  hand_topology.cpp
+  load_bundle.cpp)
+add_library(copvk::hit ALIAS copvk_hit)
+target_include_directories(copvk_hit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(copvk_hit PUBLIC copvk::io nlohmann_json::nlohmann_json)
+target_compile_options(copvk_hit PRIVATE -Wall -Wextra)

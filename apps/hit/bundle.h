@@ -1,0 +1,94 @@
+#pragma once
+// A HIT bundle (docs/format.md, version 1), loaded and validated: the object, the camera, the
+// hands' meshes per frame, the frames with their masks and camera poses, the timeline.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace copvk::hit {
+
+using Matrix4 = std::array<double, 16>;  // row-major
+
+enum class SegmentType { Static, Unstable, Stable };
+const char* segment_type_name(SegmentType type);
+
+struct Camera {
+  int width = 0, height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels, OpenCV convention
+};
+
+// BOP models_info.json symmetries, in the mesh's own units.
+struct Symmetry {
+  std::vector<Matrix4> discrete;
+  struct Continuous {
+    std::array<double, 3> axis{}, offset{};
+  };
+  std::vector<Continuous> continuous;
+};
+
+struct ObjectInfo {
+  std::filesystem::path mesh;
+  std::string category;
+  std::string units;           // m, cm or mm
+  double metres_per_unit = 1;  // 1, 0.01 or 0.001
+  Symmetry symmetry;
+};
+
+struct HandTopology {
+  std::vector<std::array<std::uint32_t, 3>> faces;
+  std::vector<std::vector<std::uint32_t>> contact_regions;  // fingertips first
+  std::uint32_t fingertip_regions = 5;
+};
+
+struct HandTrack {
+  HandTopology topology;
+  std::size_t vertex_count = 0;  // V
+  std::vector<float> vertices;   // F x V x 3, camera frame, metres
+  // F: nullopt where the hand was not detected (a NaN row in the file).
+  std::vector<std::optional<Matrix4>> T_camera_from_hand;
+};
+
+struct Frame {
+  std::int64_t number = 0;  // source frame number
+  std::optional<std::filesystem::path> image;
+  std::filesystem::path object_mask;
+  std::vector<std::filesystem::path> occluder_masks;
+  std::optional<Matrix4> T_world_from_camera;
+  Camera camera;                // the bundle's, or this frame's override
+  bool object_visible = false;  // the object mask has a non-zero pixel
+};
+
+struct Segment {
+  SegmentType type = SegmentType::Static;
+  std::int64_t first = 0, last = 0;             // source frame numbers, inclusive
+  std::optional<std::string> hand;              // "left" or "right" for hand segments
+  std::size_t first_index = 0, last_index = 0;  // into Bundle::frames
+};
+
+struct GroundTruth {
+  std::vector<std::optional<Matrix4>> T_world_from_object;  // F, or empty; nullopt = unknown
+  std::optional<std::filesystem::path> object_mesh;
+};
+
+struct Bundle {
+  std::filesystem::path directory;  // paths below are resolved against it
+  std::string name;
+  ObjectInfo object;
+  Camera camera;
+  std::map<std::string, HandTrack> hands;  // by side
+  std::vector<Frame> frames;
+  std::vector<Segment> segments;
+  std::optional<GroundTruth> ground_truth;
+  std::vector<std::string> warnings;
+};
+
+// Reads DIR/hit.json (or the given .json file) and everything it names, checking all of it.
+// Throws copvk::Error (InvalidInput) listing every problem found, each naming the file, the
+// JSON path and what was expected.
+Bundle load_bundle(const std::filesystem::path& path);
+
+}  // namespace copvk::hit

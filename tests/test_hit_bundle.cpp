@@ -1,0 +1,279 @@
+// HIT bundle loading and validation (docs/format.md): a valid bundle written as an independent
+// tool would, then a corpus of broken ones, each rejected with file, JSON path and expectation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+
+#include "hit/bundle.h"
+#include "io/image_io.h"
+#include "io/npy.h"
+#include "support/files.h"
+#include "support/hit_fixture.h"
+
+using namespace copvk;
+using Catch::Matchers::Contains;
+using nlohmann::json;
+using test::error_message;
+using test::HitFixture;
+using test::TempDir;
+
+namespace {
+
+// The validation message for the fixture after `breakage`.
+std::string problems_after(const std::function<void(HitFixture&)>& breakage) {
+  TempDir dir;
+  HitFixture fixture(dir.path());
+  breakage(fixture);
+  fixture.write_json();
+  return error_message([&] { hit::load_bundle(dir.path()); });
+}
+
+std::vector<double> scaled_rotation() { return {2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+
+}  // namespace
+
+TEST_CASE("HIT bundle: a valid bundle loads with everything it names", "[hit]") {
+  TempDir dir;
+  HitFixture fixture(dir.path());
+  const hit::Bundle b = hit::load_bundle(dir.path());
+  CHECK(b.name == "fixture");
+  CHECK(b.warnings.empty());
+  CHECK(b.object.category == "mug");
+  CHECK(b.object.metres_per_unit == 1.0);
+  CHECK(b.camera.width == HitFixture::kWidth);
+  CHECK(b.camera.fx == 60);
+  REQUIRE(b.frames.size() == HitFixture::kFrames);
+  CHECK(b.frames[0].number == 100);
+  CHECK(b.frames[3].occluder_masks.size() == 1);
+  for (const auto& f : b.frames) {
+    CHECK(f.object_visible);
+    REQUIRE(f.T_world_from_camera);
+  }
+  CHECK((*b.frames[5].T_world_from_camera)[3] == Approx(0.05));
+  REQUIRE(b.hands.count("left"));
+  const hit::HandTrack& left = b.hands.at("left");
+  CHECK(left.vertex_count == HitFixture::kHandVertices);
+  CHECK(left.topology.contact_regions.size() == 8);
+  CHECK(left.topology.fingertip_regions == 5);
+  CHECK(left.vertices.size() == std::size_t(HitFixture::kFrames) * HitFixture::kHandVertices * 3);
+  CHECK_FALSE(left.T_camera_from_hand[2]);  // the NaN frame: not detected
+  CHECK(left.T_camera_from_hand[3]);
+  REQUIRE(b.segments.size() == 3);
+  CHECK(b.segments[1].type == hit::SegmentType::Stable);
+  CHECK(b.segments[1].hand == "left");
+  CHECK(b.segments[1].first_index == 1);
+  CHECK(b.segments[1].last_index == 4);
+  REQUIRE(b.ground_truth);
+  CHECK(b.ground_truth->T_world_from_object.size() == HitFixture::kFrames);
+  // The hit.json path works as well as the directory.
+  CHECK(hit::load_bundle(dir / "hit.json").frames.size() == HitFixture::kFrames);
+}
+
+TEST_CASE("HIT bundle: optional parts, per-frame cameras, symmetries and warnings", "[hit]") {
+  TempDir dir;
+  HitFixture fixture(dir.path());
+  auto& d = fixture.doc;
+  d["object"]["mesh_units"] = "mm";
+  d["object"]["symmetry"] = {
+      {"symmetries_discrete", {{-1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}},
+      {"symmetries_continuous", {{{"axis", {0, 0, 1}}, {"offset", {0, 0, 0}}}}}};
+  d["frames"][1]["camera"] = {{"width", 64}, {"height", 48}, {"fx", 70},
+                              {"fy", 70},    {"cx", 31},     {"cy", 23}};
+  d["frames"][0].erase("T_world_from_camera");
+  d["segments"][0]["type"] = "unstable";  // no static segment: camera poses become optional
+  d["segments"][0]["hand"] = "left";
+  d["frames"][0]["colour"] = "red";
+  d["segments"][2]["first"] = 105;  // frame 104 now ends one segment, 105 starts the next
+  d.erase("ground_truth");
+  fixture.write_json();
+  const hit::Bundle b = hit::load_bundle(dir.path());
+  CHECK(b.object.metres_per_unit == 0.001);
+  CHECK(b.object.symmetry.discrete.size() == 1);
+  CHECK(b.object.symmetry.continuous.size() == 1);
+  CHECK(b.frames[1].camera.fx == 70);
+  CHECK(b.frames[2].camera.fx == 60);
+  CHECK_FALSE(b.frames[0].T_world_from_camera);
+  CHECK_FALSE(b.ground_truth);
+  REQUIRE(b.warnings.size() == 1);
+  CHECK_THAT(b.warnings[0], Contains("frames[0].colour") && Contains("unknown member"));
+}
+
+TEST_CASE("HIT bundle: broken bundles name the file, the JSON path and what was expected",
+          "[hit][errors]") {
+  struct Case {
+    const char* what;
+    std::function<void(HitFixture&)> breakage;
+    std::vector<std::string> needles;
+  };
+  const std::vector<Case> cases = {
+      {"unknown major version",
+       [](HitFixture& f) { f.doc["copvk_hit"] = 2; },
+       {"hit.json: copvk_hit: format version 2 is not supported", "reads version 1"}},
+      {"missing name", [](HitFixture& f) { f.doc.erase("name"); }, {"hit.json: name: missing"}},
+      {"zero focal length",
+       [](HitFixture& f) { f.doc["camera"]["fx"] = 0; },
+       {"camera.fx: expected a focal length > 0 pixels"}},
+      {"string width",
+       [](HitFixture& f) { f.doc["camera"]["width"] = "64"; },
+       {"camera.width: expected an integer, got the string \"64\""}},
+      {"frames out of order",
+       [](HitFixture& f) { f.doc["frames"][2]["frame"] = 101; },
+       {"frames[2].frame: expected frame numbers to increase strictly; 101 follows 101"}},
+      {"missing mask file",
+       [](HitFixture& f) { f.doc["frames"][4]["object_mask"] = "masks/nope.png"; },
+       {"frames[4].object_mask: names", "nope.png, which does not exist"}},
+      {"mask of the wrong size",
+       [](HitFixture& f) {
+         io::write_gray_image(f.dir / "masks/102.png", 32, 48, std::vector<float>(32 * 48, 1.0f));
+       },
+       {"frames[2].object_mask", "102.png is 32x48; expected the camera's 64x48"}},
+      {"occluder of the wrong size",
+       [](HitFixture& f) {
+         f.doc["frames"][3]["camera"] = {{"width", 80}, {"height", 48}, {"fx", 60},
+                                         {"fy", 60},    {"cx", 32},     {"cy", 24}};
+       },
+       {"frames[3].object_mask", "frames[3].occluder_masks[0]", "expected the camera's 80x48"}},
+      {"camera pose with 12 numbers",
+       [](HitFixture& f) {
+         f.doc["frames"][1]["T_world_from_camera"] = std::vector<double>(12, 0.0);
+       },
+       {"frames[1].T_world_from_camera: expected 16 numbers, got an array of 12"}},
+      {"scaled camera pose",
+       [](HitFixture& f) { f.doc["frames"][0]["T_world_from_camera"] = scaled_rotation(); },
+       {"frames[0].T_world_from_camera: expected a rigid transform", "not orthonormal"}},
+      {"camera pose with a bad last row",
+       [](HitFixture& f) { f.doc["frames"][0]["T_world_from_camera"][14] = 1; },
+       {"frames[0].T_world_from_camera", "last row is not 0 0 0 1"}},
+      {"static timeline without camera poses",
+       [](HitFixture& f) { f.doc["frames"][3].erase("T_world_from_camera"); },
+       {"hit.json: frames: the timeline has static segments, so every frame needs "
+        "T_world_from_camera; 1 lack it, first frame 103"}},
+      {"hand vertices for the wrong number of frames",
+       [](HitFixture& f) {
+         io::write_npy(f.dir / "left_vertices.npy", {5, 10, 3}, std::vector<double>(150, 0.0));
+       },
+       {"left_vertices.npy: shape (5, 10, 3); expected (F, V, 3) with F = 6 frames (named by "
+        "hands.left.vertices"}},
+      {"hand transforms that are not rigid",
+       [](HitFixture& f) {
+         std::vector<double> T;
+         for (int t = 0; t < 6; ++t) {
+           const auto m = t == 4 ? scaled_rotation() : std::vector<double>{1, 0, 0, 0, 0, 1, 0, 0,
+                                                                           0, 0, 1, 0, 0, 0, 0, 1};
+           T.insert(T.end(), m.begin(), m.end());
+         }
+         io::write_npy(f.dir / "left_T.npy", {6, 4, 4}, T);
+       },
+       {"left_T.npy: [4]: frame 104: expected a rigid transform or all NaN"}},
+      {"finite vertices missing where the hand is detected",
+       [](HitFixture& f) {
+         auto v = io::read_npy(f.dir / "left_vertices.npy");
+         v.values[3 * 10 * 3 + 4] = std::nan("");
+         io::write_npy(f.dir / "left_vertices.npy", v.shape, v.values);
+       },
+       {"left_vertices.npy: [3]: frame 103 has a detected hand", "non-finite vertices"}},
+      {"topology index out of range",
+       [](HitFixture& f) {
+         json t = json::parse(test::read_file(f.dir / "hand_topology.json"));
+         t["contact_regions"][7].push_back(10);
+         std::ofstream(f.dir / "hand_topology.json") << t.dump();
+       },
+       {"hand_topology.json: uses vertex index 10; the hand has 10 vertices"}},
+      {"topology with more fingertips than regions",
+       [](HitFixture& f) {
+         json t = json::parse(test::read_file(f.dir / "hand_topology.json"));
+         t["fingertip_regions"] = 9;
+         std::ofstream(f.dir / "hand_topology.json") << t.dump();
+       },
+       {"hand_topology.json: fingertip_regions: expected 0 to 8 (the number of contact regions), "
+        "got 9"}},
+      {"topology face with two indices",
+       [](HitFixture& f) {
+         json t = json::parse(test::read_file(f.dir / "hand_topology.json"));
+         t["faces"][2] = {1, 2};
+         std::ofstream(f.dir / "hand_topology.json") << t.dump();
+       },
+       {"hand_topology.json: faces[2]: expected 3 vertex indices, got an array of 2"}},
+      {"unknown segment type",
+       [](HitFixture& f) { f.doc["segments"][1]["type"] = "grasp"; },
+       {"segments[1].type: expected \"static\", \"unstable\" or \"stable\", got \"grasp\""}},
+      {"segment frame not in frames",
+       [](HitFixture& f) { f.doc["segments"][2]["last"] = 106; },
+       {"segments[2].last: frame 106 is not in frames"}},
+      {"inverted segment",
+       [](HitFixture& f) {
+         f.doc["segments"][2]["first"] = 105;
+         f.doc["segments"][2]["last"] = 104;
+       },
+       {"segments[2]: first 105 is after last 104"}},
+      {"overlapping segments",
+       [](HitFixture& f) { f.doc["segments"][2]["first"] = 103; },
+       {"segments[2]: starts at frame 103, before the previous segment ends (104)"}},
+      {"stable segment without a hand",
+       [](HitFixture& f) { f.doc["segments"][1]["hand"] = nullptr; },
+       {"segments[1].hand: a stable segment needs its hand"}},
+      {"segment naming a hand the bundle lacks",
+       [](HitFixture& f) { f.doc["segments"][2]["hand"] = "right"; },
+       {"segments[2].hand: names the right hand, which hands does not have"}},
+      {"static segment with a hand",
+       [](HitFixture& f) { f.doc["segments"][0]["hand"] = "left"; },
+       {"segments[0].hand: a static segment has no hand"}},
+      {"hand segment with nothing to fit",
+       [](HitFixture& f) {
+         for (int t : {4, 5})
+           io::write_gray_image(f.dir / ("masks/" + std::to_string(100 + t) + ".png"), 64, 48,
+                                std::vector<float>(64 * 48, 0.0f));
+       },
+       {"segments[2]: no frame of this unstable segment has both a non-empty object mask and a "
+        "detected left hand"}},
+      {"mesh units in inches",
+       [](HitFixture& f) { f.doc["object"]["mesh_units"] = "inch"; },
+       {"object.mesh_units: expected \"m\", \"cm\" or \"mm\", got \"inch\""}},
+      {"unreadable mesh",
+       [](HitFixture& f) { std::ofstream(f.dir / "object.obj") << "f 1 2 3\n"; },
+       {"object.mesh", "object.obj"}},
+      {"zero symmetry axis",
+       [](HitFixture& f) {
+         f.doc["object"]["symmetry"] = {{"symmetries_continuous", {{{"axis", {0, 0, 0}}}}}};
+       },
+       {"object.symmetry.symmetries_continuous[0].axis: expected a non-zero axis"}},
+      {"ground truth of the wrong shape",
+       [](HitFixture& f) {
+         io::write_npy(f.dir / "gt_T.npy", {6, 3, 4}, std::vector<double>(72, 0.0));
+       },
+       {"gt_T.npy: shape (6, 3, 4); expected (F, 4, 4)"}},
+      {"a side that is not left or right",
+       [](HitFixture& f) { f.doc["hands"]["middle"] = f.doc["hands"]["left"]; },
+       {"hands.middle: expected the side \"left\" or \"right\""}},
+  };
+  for (const Case& c : cases) {
+    INFO(c.what);
+    const std::string message = problems_after(c.breakage);
+    CHECK_THAT(message, Contains("invalid HIT bundle") || Contains("format version"));
+    for (const std::string& needle : c.needles) CHECK_THAT(message, Contains(needle));
+  }
+}
+
+TEST_CASE("HIT bundle: every problem is listed, not just the first", "[hit][errors]") {
+  const std::string message = problems_after([](HitFixture& f) {
+    f.doc["camera"]["fy"] = -1;
+    f.doc["frames"][2]["frame"] = 1;
+    f.doc["segments"][1]["type"] = 3;
+  });
+  CHECK_THAT(message, Contains("3 problems") && Contains("camera.fy") &&
+                          Contains("frames[2].frame") && Contains("segments[1].type"));
+}
+
+TEST_CASE("HIT bundle: files that are not bundles", "[hit][errors]") {
+  TempDir dir;
+  CHECK_THAT(error_message([&] { hit::load_bundle(dir / "nowhere"); }), Contains("nowhere"));
+  CHECK_THAT(error_message([&] { hit::load_bundle(dir.path()); }), Contains("hit.json"));
+  dir.write("hit.json", "{\"copvk_hit\": 1,");
+  CHECK_THAT(error_message([&] { hit::load_bundle(dir.path()); }),
+             Contains("hit.json: not valid JSON"));
+  dir.write("hit.json", "[1, 2]");
+  CHECK_THAT(error_message([&] { hit::load_bundle(dir.path()); }),
+             Contains("expected a JSON object, got an array of 2"));
+}
