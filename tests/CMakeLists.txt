@@ -22,6 +22,7 @@ add_executable(copvk_tests
   test_io_data.cpp
   test_npy.cpp
   test_hit_bundle.cpp
+  test_timelines.cpp
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp)

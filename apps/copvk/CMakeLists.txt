@@ -8,7 +8,8 @@ add_executable(copvk
   cmd_render.cpp
   cmd_bench.cpp
   bench_geometry.cpp
-  cmd_validate.cpp)
+  cmd_validate.cpp
+  cmd_timelines.cpp)
 target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj")

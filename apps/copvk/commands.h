@@ -7,4 +7,5 @@ void add_devices_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
+void add_timelines_command(CLI::App& app);
 }  // namespace copvk::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   copvk::cli::add_render_command(app);
   copvk::cli::add_bench_command(app);
   copvk::cli::add_validate_command(app);
+  copvk::cli::add_timelines_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

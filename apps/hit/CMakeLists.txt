@@ -4,7 +4,8 @@ add_library(copvk_hit STATIC
   problems.cpp
   json_fields.cpp
   hand_topology.cpp
-  load_bundle.cpp)
+  load_bundle.cpp
+  published_timelines.cpp)
 add_library(copvk::hit ALIAS copvk_hit)
 target_include_directories(copvk_hit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(copvk_hit PUBLIC copvk::io nlohmann_json::nlohmann_json)

@@ -6,6 +6,14 @@ namespace copvk::hit {
 
 using nlohmann::json;
 
+std::string index_path(const std::string& base, std::size_t i) {
+  std::string path = base;
+  path += '[';
+  path += std::to_string(i);
+  path += ']';
+  return path;
+}
+
 std::string describe(const json& value) {
   switch (value.type()) {
     case json::value_t::null:

@@ -13,6 +13,9 @@
 
 namespace copvk::hit {
 
+// "base[i]", a JSON path to an array element.
+std::string index_path(const std::string& base, std::size_t i);
+
 // What a JSON value is, for messages: "the string \"x\"", "an array of 12", "null".
 std::string describe(const nlohmann::json& value);
 

@@ -32,10 +32,6 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-std::string index_path(const std::string& base, std::size_t i) {
-  return base + "[" + std::to_string(i) + "]";
-}
-
 // A mask pixel counts when a colour channel is non-zero (alpha, in 2- and 4-channel images,
 // does not).
 bool any_nonzero(const io::Image& image) {
