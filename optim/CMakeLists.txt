@@ -3,7 +3,8 @@ add_library(copvk_optim STATIC
   src/mesh_normals.cpp
   src/rotation_6d.cpp
   src/pose_gradients.cpp
-  src/segment_energies.cpp)
+  src/segment_energies.cpp
+  src/roi_crop.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

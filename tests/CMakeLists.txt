@@ -23,6 +23,7 @@ add_executable(copvk_tests
   test_npy.cpp
   test_hit_bundle.cpp
   test_timelines.cpp
+  test_roi_crop.cpp
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp)
