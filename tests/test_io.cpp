@@ -304,6 +304,22 @@ TEST_CASE("glTF: rotation and matrix transforms", "[io]") {
   CHECK(p[2] == Approx(0).margin(1e-6));
 }
 
+TEST_CASE("glTF: a skinned mesh ignores its node's transform and loads in its bind pose", "[io]") {
+  GltfBuilder b;
+  const int positions = b.add_positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+  b.doc["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", positions}}}}}}}};
+  b.doc["nodes"] = {{{"mesh", 0}, {"skin", 0}, {"translation", {5, 0, 0}}},
+                    {{"translation", {0, 2, 0}}},
+                    {{"mesh", 0}, {"translation", {0, 0, 3}}}};
+  b.doc["skins"] = {{{"joints", {1}}}};
+  b.doc["scenes"] = {{{"nodes", {0, 1, 2}}}};
+  TempDir dir;
+  const TriangleMesh mesh = copvk::io::load_mesh(dir.write("skinned.gltf", b.gltf_text()));
+  REQUIRE(mesh.vertex_count() == 6);
+  CHECK(vertex(mesh, 1) == std::vector<float>{1, 0, 0});  // skinned: not moved by (5, 0, 0)
+  CHECK(vertex(mesh, 4) == std::vector<float>{1, 0, 3});  // the same mesh unskinned: moved
+}
+
 TEST_CASE("glTF: byteStride, byteOffset, u8/u32 indices, strips, fans, no indices", "[io]") {
   GltfBuilder b;
   // Positions interleaved with a junk float (stride 16), after 8 junk bytes in the buffer view.

@@ -1,5 +1,7 @@
 // glTF 2.0 reader (.gltf with external or embedded buffers, and .glb): the triangle geometry of
-// the default scene, with node transforms applied. Materials, textures and skins are ignored.
+// the default scene, with node transforms applied (except to skinned meshes, whose node
+// transform glTF says to ignore: they load in their bind pose). Materials, textures and joints
+// are ignored.
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -250,7 +252,9 @@ class SceneCollector {
     }
     const tinygltf::Node& node = model_.nodes[node_index];
     const Mat4 world = multiply(parent, local_transform(node));
-    if (node.mesh >= 0) add_mesh(node.mesh, world);
+    // glTF 2.0 (3.7.3.3): a skinned mesh's node transform is ignored; its stored positions are
+    // the bind pose, placed by the joints, which copvk does not pose.
+    if (node.mesh >= 0) add_mesh(node.mesh, node.skin >= 0 ? kIdentity : world);
     for (int child : node.children) add_node(child, world, depth + 1);
   }
 
