@@ -11,6 +11,12 @@ endif()
 
 option(COPVK_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(COPVK_BUILD_APPS "Build the copvk command-line tool" ON)
+option(COPVK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(COPVK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

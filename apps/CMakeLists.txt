@@ -1,5 +1,6 @@
 add_subdirectory(io)
 add_subdirectory(hit)
+add_subdirectory(results)
 if(COPVK_BUILD_APPS)
   add_subdirectory(copvk)
 endif()

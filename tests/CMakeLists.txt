@@ -24,6 +24,7 @@ add_executable(copvk_tests
   test_hit_bundle.cpp
   test_timelines.cpp
   test_roi_crop.cpp
+  test_results.cpp
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp)
@@ -31,7 +32,7 @@ add_executable(copvk_tests
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
 find_package(nlohmann_json CONFIG REQUIRED)
-target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit Catch2::Catch2
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit copvk::results Catch2::Catch2
                       nlohmann_json::nlohmann_json)
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).

@@ -88,31 +88,30 @@ bool can_write_gray_image(const fs::path& path) {
   return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff";
 }
 
-void write_gray_image(const fs::path& path, int width, int height,
-                      const std::vector<float>& values) {
-  const std::string ext = lower_extension(path);
-  const bool png = ext == ".png";
-  if (!can_write_gray_image(path)) {
-    fail_file(path, "unsupported image format '" + ext +
-                        "' for writing (expected .png, .exr, .tif or .tiff)");
-  }
+namespace {
+
+// Writes `channels` interleaved values per pixel atomically: 8-bit for .png, float otherwise.
+void write_image(const fs::path& path, int width, int height, int channels,
+                 const std::vector<float>& values, const std::vector<std::string>& names) {
+  const bool png = lower_extension(path) == ".png";
   if (width <= 0 || height <= 0) {
     fail_file(path, "image size " + std::to_string(width) + "x" + std::to_string(height) +
                         " is invalid (expected a positive width and height)");
   }
-  const std::size_t expected = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const std::size_t expected =
+      static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * channels;
   if (values.size() != expected) {
     fail_file(path, "got " + std::to_string(values.size()) + " values for a " +
-                        std::to_string(width) + "x" + std::to_string(height) + " image (expected " +
-                        std::to_string(expected) + ")");
+                        std::to_string(width) + "x" + std::to_string(height) + "x" +
+                        std::to_string(channels) + " image (expected " + std::to_string(expected) +
+                        ")");
   }
-
   TemporaryFile temporary(path);
   auto output = OIIO::ImageOutput::create(temporary.path().string());
   if (!output) fail_file(path, "cannot create image writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, 1, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-  // OIIO names a lone channel "A" (alpha) by default; this is a gray image.
-  spec.channelnames = {"Y"};
+  OIIO::ImageSpec spec(width, height, channels,
+                       png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
   spec.alpha_channel = -1;
   if (!output->open(temporary.path().string(), spec)) {
     fail_file(path, "cannot open temporary image " + temporary.path().string() + ": " +
@@ -129,6 +128,24 @@ void write_gray_image(const fs::path& path, int width, int height,
   if (!written || !closed) fail_file(path, "image write failed: " + output->geterror());
   output.reset();
   temporary.commit();
+}
+
+}  // namespace
+
+void write_gray_image(const fs::path& path, int width, int height,
+                      const std::vector<float>& values) {
+  if (!can_write_gray_image(path)) {
+    fail_file(path, "unsupported image format '" + lower_extension(path) +
+                        "' for writing (expected .png, .exr, .tif or .tiff)");
+  }
+  // OIIO names a lone channel "A" (alpha) by default; this is a gray image.
+  write_image(path, width, height, 1, values, {"Y"});
+}
+
+void write_rgb_png(const fs::path& path, int width, int height, const std::vector<float>& rgb) {
+  if (lower_extension(path) != ".png")
+    fail_file(path, "colour images are written as .png; got '" + lower_extension(path) + "'");
+  write_image(path, width, height, 3, rgb, {"R", "G", "B"});
 }
 
 }  // namespace copvk::io

@@ -24,4 +24,8 @@ bool can_write_gray_image(const std::filesystem::path& path);
 void write_gray_image(const std::filesystem::path& path, int width, int height,
                       const std::vector<float>& values);
 
+// Writes an 8-bit RGB .png from width * height * 3 values in [0, 1], atomically.
+void write_rgb_png(const std::filesystem::path& path, int width, int height,
+                   const std::vector<float>& rgb);
+
 }  // namespace copvk::io

@@ -1,0 +1,64 @@
+#include "results/run_files.h"
+
+#include "copvk/engine/error.h"
+#include "io/atomic_file.h"
+
+namespace copvk::results {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+void begin_output(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out / "overlays", ec);
+  if (ec) fail_input(out.string() + ": cannot create the output directory: " + ec.message());
+  fs::remove(out / "DONE", ec);
+  if (ec)
+    fail_input((out / "DONE").string() + ": cannot remove an earlier run's DONE: " + ec.message());
+}
+
+void write_segments_json(const fs::path& file, const std::vector<SegmentReport>& segments) {
+  json list = json::array();
+  for (const SegmentReport& s : segments) {
+    if (s.initialisations.empty() || s.chosen >= s.initialisations.size())
+      fail_input("segments.json: segment " + std::to_string(list.size()) +
+                 " has no chosen initialisation");
+    json inits = json::array();
+    for (const InitialisationReport& i : s.initialisations)
+      inits.push_back({{"source", i.source},
+                       {"energies",
+                        {{"mask", i.mask},
+                         {"stable_grasp", i.stable_grasp},
+                         {"push", i.push},
+                         {"pull", i.pull},
+                         {"total", i.total}}},
+                       {"iou", i.iou}});
+    list.push_back({{"type", s.type},
+                    {"first", s.first},
+                    {"last", s.last},
+                    {"hand", s.hand ? json(*s.hand) : json(nullptr)},
+                    {"frames_used", s.frames_used},
+                    {"initialisations", inits},
+                    {"chosen", s.chosen},
+                    {"reason", s.reason}});
+  }
+  io::write_text_file_atomic(file, json{{"copvk_segments", 1}, {"segments", list}}.dump(1) + "\n");
+}
+
+void write_run_json(const fs::path& file, const RunInfo& run) {
+  json timings = json::object();
+  for (const auto& [name, seconds] : run.timings_s) timings[name] = seconds;
+  io::write_text_file_atomic(file, json{{"copvk_run", 1},
+                                        {"version", run.version},
+                                        {"device", run.device},
+                                        {"driver", run.driver},
+                                        {"settings", run.settings},
+                                        {"seed", run.seed},
+                                        {"timings_s", timings}}
+                                           .dump(1) +
+                                       "\n");
+}
+
+void write_done(const fs::path& out) { io::write_text_file_atomic(out / "DONE", "complete\n"); }
+
+}  // namespace copvk::results

@@ -1,0 +1,44 @@
+#pragma once
+// The rest of a run's output directory (docs/format.md, "Outputs"): segments.json, run.json
+// and DONE, which is written last so that an interrupted run never looks complete.
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace copvk::results {
+
+struct InitialisationReport {
+  std::string source;  // "prior 3", "yaw 7", "identity", "propagated from segment 1", ...
+  double mask = 0, stable_grasp = 0, push = 0, pull = 0, total = 0;  // final energies
+  double iou = 0;                                                    // mean over the frames
+};
+
+struct SegmentReport {
+  std::string type;
+  std::int64_t first = 0, last = 0;
+  std::optional<std::string> hand;
+  std::vector<std::int64_t> frames_used;  // the sampled frames optimised
+  std::vector<InitialisationReport> initialisations;
+  std::size_t chosen = 0;
+  std::string reason;  // "highest mean IoU (0.83)", "lowest E_mask (1.2)"
+};
+
+struct RunInfo {
+  std::string version, device, driver;
+  nlohmann::json settings;
+  std::uint64_t seed = 0;
+  std::vector<std::pair<std::string, double>> timings_s;
+};
+
+// Makes OUT and OUT/overlays and removes a DONE left by an earlier run, before anything else.
+void begin_output(const std::filesystem::path& out);
+void write_segments_json(const std::filesystem::path& file,
+                         const std::vector<SegmentReport>& segments);
+void write_run_json(const std::filesystem::path& file, const RunInfo& run);
+void write_done(const std::filesystem::path& out);
+
+}  // namespace copvk::results
