@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
 # Installs what is needed, builds, and runs the whole test suite (ctest; every test runs with
 # the Khronos validation layer). Tests reading ../shared/data carry the ctest label "data".
+# Then builds the tests again with AddressSanitizer and UndefinedBehaviorSanitizer
+# (build-sanitize/) and runs them there: leak checks on the tests that touch no Vulkan driver
+# (the loader and drivers leak at unload, outside copvk), every other check on all of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-cd build
-ctest --output-on-failure -j "$(nproc)"
+(cd build && ctest --output-on-failure -j "$(nproc)")
+
+cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCOPVK_SANITIZE=ON
+cmake --build build-sanitize -j "$(nproc)" --target copvk_tests copvk
+export UBSAN_OPTIONS=print_stacktrace=1
+(cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 \
+  ctest --output-on-failure -j "$(nproc)" -E "^(spirv_val|find_package)$")
+ASAN_OPTIONS=detect_leaks=1 COPVK_VALIDATION=1 \
+  build-sanitize/tests/copvk_tests "[io],[hit],[results]"
