@@ -11,6 +11,7 @@
 #include "io/triangle_mesh.h"
 #include "results/overlay.h"
 #include "results/poses_file.h"
+#include "results/progress.h"
 #include "results/rigid.h"
 #include "results/run_files.h"
 #include "results/scene_glb.h"
@@ -273,4 +274,37 @@ TEST_CASE("run files: segments.json, run.json and DONE last", "[results]") {
   s.chosen = 2;
   CHECK_THROWS_WITH(results::write_segments_json(out / "x.json", {s}),
                     Contains("no chosen initialisation"));
+}
+
+TEST_CASE("progress: JSON lines off a terminal, a bar on one, nothing on request", "[results]") {
+  CHECK(results::parse_progress_mode("jsonl") == results::ProgressMode::Jsonl);
+  CHECK_THAT(test::error_message([] { results::parse_progress_mode("loud"); }),
+             Contains("--progress: expected auto, bar, jsonl or none, got 'loud'"));
+  const auto capture = [](results::ProgressMode mode, int steps) {
+    std::FILE* f = std::tmpfile();
+    {
+      results::Progress p(mode, f);
+      for (int s = 1; s <= steps; ++s)
+        p.update({"step", 2, 5, "stable", std::size_t(s), std::size_t(steps), 11, 1.5});
+      p.finish("5 segments done");
+    }
+    std::rewind(f);
+    std::string text;
+    for (int c; (c = std::fgetc(f)) != EOF;) text += char(c);
+    std::fclose(f);
+    return text;
+  };
+  // A temporary file is not a terminal: auto means JSON lines, one per event.
+  const std::string lines = capture(results::ProgressMode::Auto, 3);
+  CHECK(std::count(lines.begin(), lines.end(), '\n') == 4);
+  const auto first = nlohmann::json::parse(lines.substr(0, lines.find('\n')));
+  CHECK(first["event"] == "step");
+  CHECK(first["segment"] == 2);
+  CHECK(first["steps"] == 3);
+  CHECK_THAT(lines, Contains("\"event\":\"done\""));
+  const std::string bar = capture(results::ProgressMode::Bar, 200);
+  CHECK_THAT(bar, Contains("\rsegment 2/5 stable") && Contains("step 200/200") &&
+                      Contains("[####################]") && Contains("5 segments done\n"));
+  CHECK(std::count(bar.begin(), bar.end(), '\r') < 50);  // throttled, not 200 redraws
+  CHECK(capture(results::ProgressMode::None, 3).empty());
 }

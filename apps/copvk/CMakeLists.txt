@@ -2,6 +2,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(copvk
   main.cpp
+  interrupt.cpp
   number_lists.cpp
   bench_views.cpp
   cmd_devices.cpp

@@ -3,12 +3,15 @@
 #include <chrono>
 #include <vector>
 
+#include "interrupt.h"
+
 namespace copvk::cli {
-// Median wall time of `repeat` runs of f, in milliseconds.
+// Median wall time of `repeat` runs of f, in milliseconds; stops between runs on Ctrl-C.
 template <class F>
 double median_ms(int repeat, F&& f) {
   std::vector<double> ms;
   for (int i = 0; i < repeat; ++i) {
+    stop_if_interrupted();
     auto t0 = std::chrono::steady_clock::now();
     f();
     ms.push_back(

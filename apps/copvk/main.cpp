@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "copvk/engine/error.h"
+#include "interrupt.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"copvk: object poses along hand interaction timelines, on any Vulkan device"};
@@ -13,8 +14,12 @@ int main(int argc, char** argv) {
   copvk::cli::add_bench_command(app);
   copvk::cli::add_validate_command(app);
   copvk::cli::add_timelines_command(app);
+  copvk::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);
+  } catch (const copvk::cli::Interrupted&) {
+    std::cerr << "copvk: interrupted\n";
+    return 130;
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const copvk::Error& e) {

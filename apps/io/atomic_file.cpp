@@ -17,8 +17,14 @@ namespace fs = std::filesystem;
 TemporaryFile::TemporaryFile(fs::path target) : target_(std::move(target)) {
   // The counter keeps names distinct when several threads of one process write the same target.
   static std::atomic<unsigned> counter{0};
-  const std::string name = "." + target_.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                           "-" + std::to_string(counter++) + target_.extension().string();
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on the chained operator+.
+  std::string name = ".";
+  name += target_.stem().string();
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  name += "-";
+  name += std::to_string(counter++);
+  name += target_.extension().string();
   temporary_ = target_.parent_path() / name;
 }
 

@@ -6,7 +6,8 @@ add_library(copvk_results STATIC
   poses_file.cpp
   overlay.cpp
   scene_glb.cpp
-  run_files.cpp)
+  run_files.cpp
+  progress.cpp)
 add_library(copvk::results ALIAS copvk_results)
 target_include_directories(copvk_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(copvk_results PUBLIC copvk::hit nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)

@@ -45,5 +45,14 @@ run 0 '"stable_grasp_ms"' bench geometry --mesh "$mesh" --frames 3,9 --inits 2 -
 run 2 "does not exist" validate "$dir/no-bundle"
 mkdir -p "$dir/v2" && echo '{"copvk_hit": 2}' >"$dir/v2/hit.json"
 run 2 "format version 2 is not supported" validate "$dir/v2"
+# Ctrl-C stops long work cleanly with exit code 130.
+"$copvk" bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000 >"$dir/int" 2>&1 &
+pid=$!
+sleep 3
+kill -INT "$pid"
+wait "$pid"
+code=$?
+[ "$code" -eq 130 ] || fail "interrupted bench exited $code, expected 130: $(cat "$dir/int")"
+grep -q "copvk: interrupted" "$dir/int" || fail "interrupted bench did not say so: $(cat "$dir/int")"
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))
