@@ -196,6 +196,9 @@ TEST_CASE("HIT bundle: broken bundles name the file, the JSON path and what was 
          std::ofstream(f.dir / "hand_topology.json") << t.dump();
        },
        {"hand_topology.json: faces[2]: expected 3 vertex indices, got an array of 2"}},
+      {"topology that is not JSON",
+       [](HitFixture& f) { std::ofstream(f.dir / "hand_topology.json") << "{\"faces\": ["; },
+       {"hand_topology.json: not valid JSON"}},
       {"unknown segment type",
        [](HitFixture& f) { f.doc["segments"][1]["type"] = "grasp"; },
        {"segments[1].type: expected \"static\", \"unstable\" or \"stable\", got \"grasp\""}},

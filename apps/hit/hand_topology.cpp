@@ -1,8 +1,8 @@
 #include "hit/hand_topology.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "copvk/engine/error.h"
 #include "hit/json_fields.h"
 
 namespace copvk::hit {
@@ -25,16 +25,11 @@ std::optional<HandTopology> read_hand_topology(const std::filesystem::path& file
                                                const std::filesystem::path& shown_as,
                                                Problems& problems) {
   JsonFields f(problems, shown_as);
-  std::ifstream in(file);
-  if (!in) {
-    f.problem("", "cannot open the hand topology file");
-    return std::nullopt;
-  }
   json doc;
   try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    f.problem("", std::string("not valid JSON: ") + e.what());
+    doc = read_json_file(file, "hand topology file");
+  } catch (const Error& e) {
+    problems.add(e.what());
     return std::nullopt;
   }
   if (!doc.is_object()) {

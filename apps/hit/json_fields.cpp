@@ -1,10 +1,23 @@
 #include "hit/json_fields.h"
 
 #include <cmath>
+#include <fstream>
+
+#include "copvk/engine/error.h"
 
 namespace copvk::hit {
 
 using nlohmann::json;
+
+json read_json_file(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file);
+  if (!in) fail_input(file.string() + ": cannot open the " + what);
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    fail_input(file.string() + ": not valid JSON: " + e.what());
+  }
+}
 
 std::string index_path(const std::string& base, std::size_t i) {
   std::string path = base;

@@ -13,6 +13,10 @@
 
 namespace copvk::hit {
 
+// The JSON document in `file`. Throws copvk::Error (InvalidInput) "<file>: cannot open the
+// <what>" or "<file>: not valid JSON: ..." otherwise.
+nlohmann::json read_json_file(const std::filesystem::path& file, const std::string& what);
+
 // "base[i]", a JSON path to an array element.
 std::string index_path(const std::string& base, std::size_t i);
 

@@ -1,5 +1,4 @@
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -51,14 +50,7 @@ class Loader {
   }
 
   Bundle load() {
-    std::ifstream in(json_file_);
-    if (!in) fail_input(json_file_.string() + ": cannot open the bundle's hit.json");
-    json doc;
-    try {
-      doc = json::parse(in);
-    } catch (const json::parse_error& e) {
-      fail_input(json_file_.string() + ": not valid JSON: " + e.what());
-    }
+    const json doc = read_json_file(json_file_, "bundle's hit.json");
     if (!doc.is_object())
       fail_input(json_file_.string() + ": expected a JSON object, got " + describe(doc));
     read_version(doc);

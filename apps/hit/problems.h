@@ -11,6 +11,8 @@ class Problems {
   // "<file>: <json path>: <what>"; an empty JSON path is left out.
   void add(const std::filesystem::path& file, const std::string& json_path,
            const std::string& what);
+  // A message that names its file already (a loader's error).
+  void add(std::string message) { list_.push_back(std::move(message)); }
   bool empty() const { return list_.empty(); }
   std::size_t size() const { return list_.size(); }
   // Throws copvk::Error (InvalidInput) listing them all, headed by `title`, when any exist.

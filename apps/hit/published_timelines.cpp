@@ -1,7 +1,6 @@
 #include "hit/published_timelines.h"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "copvk/engine/error.h"
@@ -69,14 +68,7 @@ void apply_rules(std::vector<TimelineSegment>& raw, TimelineAdjustments& adj) {
 
 std::vector<PublishedTimeline> read_published_timelines(const fs::path& file,
                                                         TimelineAdjustments* adjustments) {
-  std::ifstream in(file);
-  if (!in) fail_input(file.string() + ": cannot open the timeline file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    fail_input(file.string() + ": not valid JSON: " + e.what());
-  }
+  const json doc = read_json_file(file, "timeline file");
   Problems problems;
   JsonFields f(problems, file);
   if (!doc.is_array()) {

@@ -2,7 +2,8 @@
 // The authors' published timeline files (EPIC-HIT, HOT3D-HIT): a JSON list of
 // {timeline_name, cat, total_start, total_end, segments: [{st, ed, side, ref}]} with `ed`
 // inclusive and `ref` one of scene_static, scene_dynamic, inhand. Read into copvk's segment
-// lists (docs/format.md) by explicit rules for the files' quirks (docs/format.md, "Published timelines").
+// lists (docs/format.md) by explicit rules for the files' quirks (docs/format.md, "Published
+// timelines").
 #include <cstdint>
 #include <filesystem>
 #include <optional>
