@@ -42,6 +42,18 @@ run 2 "no usable device name contains" devices --device no-such-gpu
 [ -e "$dir/x.png" ] && fail "a failed command wrote its output"
 run 0 '"images_per_s_forward_backward"' bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1
 run 0 '"stable_grasp_ms"' bench geometry --mesh "$mesh" --frames 3,9 --inits 2 --contacts 16 --repeat 1
+# Bundles written by another tool (NumPy, Python's json, zlib PNGs) validate; broken ones name
+# the file and what was expected.
+python=python3
+for candidate in python3 /usr/bin/python3; do
+  if "$candidate" -c "import numpy" 2>/dev/null; then python=$candidate; break; fi
+done
+"$python" "$(dirname "$0")/write_bundle.py" "$dir/numpy-bundle" || fail "write_bundle.py failed"
+run 0 "ok: written by numpy: 4 frames" validate "$dir/numpy-bundle"
+run 0 "right (12 vertices, detected in 3 frames)" validate "$dir/numpy-bundle"
+"$python" "$(dirname "$0")/write_bundle.py" "$dir/broken-bundle" --broken || fail "write_bundle.py failed"
+run 2 "right_vertices.npy: shape (3, 12, 3); expected (F, V, 3) with F = 4" validate "$dir/broken-bundle"
+run 2 "12.png is 72x60; expected the camera's 80x60" validate "$dir/broken-bundle"
 run 2 "does not exist" validate "$dir/no-bundle"
 mkdir -p "$dir/v2" && echo '{"copvk_hit": 2}' >"$dir/v2/hit.json"
 run 2 "format version 2 is not supported" validate "$dir/v2"
