@@ -4,7 +4,8 @@ add_library(copvk_optim STATIC
   src/rotation_6d.cpp
   src/pose_gradients.cpp
   src/segment_energies.cpp
-  src/roi_crop.cpp)
+  src/roi_crop.cpp
+  src/umetrack_hand.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -12,13 +12,14 @@ add_library(copvk_io STATIC
   load_mesh.cpp
   mesh_gltf.cpp
   mesh_obj.cpp
-  npy.cpp)
+  npy.cpp
+  umetrack_io.cpp)
 add_library(copvk::io ALIAS copvk_io)
 target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # tinygltf is compiled from its header in mesh_gltf.cpp (TINYGLTF_IMPLEMENTATION), without
 # stb_image, so the prebuilt libtinygltf is not linked.
 target_include_directories(copvk_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(copvk_io
-  PUBLIC copvk::engine
+  PUBLIC copvk::engine copvk::optim
   PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
 target_compile_options(copvk_io PRIVATE -Wall -Wextra)

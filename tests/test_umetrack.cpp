@@ -1,0 +1,148 @@
+// UmeTrack's hand model: posing checked against an independent composition of the joint
+// rotations, then on the real hands of the HOT3D sample.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <random>
+
+#include "copvk/optim/umetrack_hand.h"
+#include "io/umetrack_io.h"
+#include "shared_data.h"
+#include "support/files.h"
+
+using namespace copvk;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// A model of 17 vertices, vertex b bound wholly to bone b.
+UmeTrackModel one_vertex_per_bone(std::mt19937& rng) {
+  std::normal_distribution<double> n(0, 1);
+  UmeTrackModel m;
+  for (int j = 0; j < 22; ++j) {
+    Eigen::Vector3d a(n(rng), n(rng), n(rng));
+    a.normalize();
+    m.joint_rotation_axes.push_back({a.x(), a.y(), a.z()});
+    m.joint_rest_positions.push_back({0.02 * n(rng), 0.02 * n(rng), 0.02 * n(rng)});
+  }
+  for (int b = 0; b < UmeTrackModel::kFrames; ++b) {
+    for (int c = 0; c < 3; ++c) m.mesh_vertices.push_back(0.05 * n(rng));
+    for (int k = 0; k < UmeTrackModel::kFrames; ++k)
+      m.dense_bone_weights.push_back(k == b ? 1.0 : 0.0);
+  }
+  m.mesh_triangles = {0, 1, 2, 3, 4, 5};
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("UmeTrack: each bone rotates its vertices about the rest positions of its joints",
+          "[optim]") {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0, 0.5);
+  const UmeTrackModel m = one_vertex_per_bone(rng);
+  std::vector<double> angles(22);
+  for (double& a : angles) a = n(rng);
+  const Eigen::Matrix3d R(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  std::array<double, 16> wrist{};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) wrist[4 * i + j] = R(i, j);
+    wrist[4 * i + 3] = 0.1 * (i + 1);
+  }
+  wrist[15] = 1;
+  for (bool right : {false, true}) {
+    const auto posed = pose_umetrack(m, angles, wrist, right);
+    for (int b = 0; b < UmeTrackModel::kFrames; ++b) {
+      INFO("bone " << b << (right ? " right" : " left"));
+      Eigen::Vector3d q(m.mesh_vertices[3 * b], m.mesh_vertices[3 * b + 1],
+                        m.mesh_vertices[3 * b + 2]);
+      if (b >= 2) {
+        // Finger f, bone k (0..2) moves with joints 4f .. 4f + k + 1, the outermost applied first.
+        const int f = (b - 2) / 3, k = (b - 2) % 3;
+        for (int j = 4 * f + k + 1; j >= 4 * f; --j) {
+          const Eigen::Vector3d axis(m.joint_rotation_axes[j][0], m.joint_rotation_axes[j][1],
+                                     m.joint_rotation_axes[j][2]);
+          const Eigen::Vector3d rest(m.joint_rest_positions[j][0], m.joint_rest_positions[j][1],
+                                     m.joint_rest_positions[j][2]);
+          q = Eigen::AngleAxisd(angles[j], axis) * (q - rest) + rest;
+        }
+      }
+      if (right) q.x() = -q.x();
+      const Eigen::Vector3d world = R * q + Eigen::Vector3d(0.1, 0.2, 0.3);
+      for (int c = 0; c < 3; ++c) CHECK(posed[3 * b + c] == Approx(world[c]).margin(1e-12));
+    }
+  }
+  CHECK(umetrack_triangles(m, true) == std::vector<std::uint32_t>{0, 2, 1, 3, 5, 4});
+  CHECK_THROWS_WITH(pose_umetrack(m, std::vector<double>(19, 0.0), wrist, false),
+                    Contains("19 joint angles; expected at least 20"));
+}
+
+TEST_CASE("UmeTrack: the real HOT3D hands sit at their wrists, rigid under zero angles", "[data]") {
+  if (!shared_data_available()) return;
+  const UmeTrackModel generic =
+      io::load_umetrack_model(kSharedData / "hands/umetrack/generic_hand_model.json");
+  CHECK(generic.vertex_count() == 788);
+  CHECK(generic.mesh_triangles.size() == 1544 * 3);
+  const auto dir = kSharedData / "hot3d_sample/Quest3/P0002_273c2819";
+  const UmeTrackModel profile = io::load_umetrack_model(dir / "umetrack_hand_user_profile.json");
+  REQUIRE(profile.vertex_count() == 788);
+  const auto frames = io::load_umetrack_trajectory(dir / "umetrack_hand_pose_trajectory.jsonl");
+  REQUIRE(frames.size() == 15);
+  std::map<bool, std::vector<double>> previous;
+  for (const auto& f : frames) {
+    REQUIRE(f.hands.size() == 2);
+    for (const auto& [right, pose] : f.hands) {
+      INFO("frame " << f.timestamp_ns << (right ? " right" : " left"));
+      const auto posed = pose_umetrack(profile, pose.joint_angles, pose.T_world_from_wrist, right);
+      const auto rigid =
+          pose_umetrack(profile, std::vector<double>(22, 0.0), pose.T_world_from_wrist, right);
+      const Eigen::Vector3d wrist(pose.T_world_from_wrist[3], pose.T_world_from_wrist[7],
+                                  pose.T_world_from_wrist[11]);
+      double nearest = 1e9, farthest = 0, palm_error = 0;
+      for (std::size_t v = 0; v < profile.vertex_count(); ++v) {
+        const Eigen::Vector3d p(posed[3 * v], posed[3 * v + 1], posed[3 * v + 2]);
+        nearest = std::min(nearest, (p - wrist).norm());
+        farthest = std::max(farthest, (p - wrist).norm());
+        // Under zero angles the hand is the profile's mesh moved rigidly by the wrist.
+        Eigen::Vector3d rest(profile.mesh_vertices[3 * v], profile.mesh_vertices[3 * v + 1],
+                             profile.mesh_vertices[3 * v + 2]);
+        if (right) rest.x() = -rest.x();
+        Eigen::Vector3d moved = wrist;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) moved[i] += pose.T_world_from_wrist[4 * i + j] * rest[j];
+        for (int c = 0; c < 3; ++c) REQUIRE(rigid[3 * v + c] == Approx(moved[c]).margin(1e-6));
+        // Vertices bound to the root and wrist bones do not move with the fingers.
+        const double palm =
+            profile.dense_bone_weights[17 * v] + profile.dense_bone_weights[17 * v + 1];
+        if (palm > 0.999)
+          palm_error = std::max(
+              palm_error,
+              (p - Eigen::Vector3d(rigid[3 * v], rigid[3 * v + 1], rigid[3 * v + 2])).norm());
+      }
+      CHECK(nearest < 0.03);   // the mesh starts at the wrist
+      CHECK(farthest > 0.12);  // and spans an adult hand
+      CHECK(farthest < 0.25);
+      CHECK(palm_error < 1e-4 * (1 + farthest));  // metres
+      if (previous.count(right)) {                // 30 fps: smooth motion between frames
+        double step = 0;
+        for (std::size_t i = 0; i < posed.size(); ++i)
+          step = std::max(step, std::abs(posed[i] - previous[right][i]));
+        CHECK(step < 0.03);
+      }
+      previous[right] = posed;
+    }
+  }
+}
+
+TEST_CASE("UmeTrack files: errors name the file and what was expected", "[io]") {
+  test::TempDir dir;
+  dir.write("m.json", R"({"hand_model": {"joint_rotation_axes": [[1, 0, 0]]}})");
+  CHECK_THAT(test::error_message([&] { io::load_umetrack_model(dir / "m.json"); }),
+             Contains("m.json") && Contains("'joint_rest_positions' is missing"));
+  dir.write("t.jsonl", "{\"timestamp_ns\": 1, \"hand_poses\": {\"2\": {}}}\n");
+  CHECK_THAT(test::error_message([&] { io::load_umetrack_trajectory(dir / "t.jsonl"); }),
+             Contains("t.jsonl:1:") && Contains("hand '2'"));
+  dir.write("u.jsonl", "{\"timestamp_ns\": 1}\n");
+  CHECK_THAT(test::error_message([&] { io::load_umetrack_trajectory(dir / "u.jsonl"); }),
+             Contains("u.jsonl:1: not a UmeTrack pose line"));
+}
