@@ -5,7 +5,10 @@
 #include <cstring>
 #include <string>
 
+#include <zlib.h>
+
 #include "io/npy.h"
+#include "io/npz.h"
 #include "support/files.h"
 
 using namespace copvk;
@@ -116,4 +119,83 @@ TEST_CASE(".npy: what the reader rejects, by name", "[io]") {
   CHECK_THAT(error_message([&] { io::read_npy(dir / "v9.npy"); }), Contains("format version 9"));
   CHECK_THAT(error_message([&] { io::read_npy(dir / "missing.npy"); }),
              Contains("missing.npy") && Contains("cannot open"));
+}
+
+namespace {
+
+// A zip archive as Python's zipfile writes one, members stored or raw-deflated; with `zip64`
+// the central directory gives the sizes in a zip64 extra block, as NumPy's savez does.
+std::string zip_bytes(const std::vector<std::pair<std::string, std::string>>& members, bool deflated,
+                      bool zip64) {
+  std::string out, directory;
+  const auto put = [](std::string& s, std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) s += static_cast<char>((v >> (8 * i)) & 0xff);
+  };
+  for (const auto& [name, data] : members) {
+    std::string packed = data;
+    if (deflated) {
+      z_stream z{};
+      deflateInit2(&z, 6, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
+      packed.assign(deflateBound(&z, data.size()), '\0');
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+      z.avail_in = static_cast<uInt>(data.size());
+      z.next_out = reinterpret_cast<Bytef*>(packed.data());
+      z.avail_out = static_cast<uInt>(packed.size());
+      deflate(&z, Z_FINISH);
+      packed.resize(z.total_out);
+      deflateEnd(&z);
+    }
+    const std::uint32_t crc = crc32(0, reinterpret_cast<const Bytef*>(data.data()), data.size());
+    const std::size_t local = out.size();
+    put(out, 0x04034b50, 4), put(out, 20, 2), put(out, 0, 2), put(out, deflated ? 8 : 0, 2);
+    put(out, 0, 4), put(out, crc, 4), put(out, packed.size(), 4), put(out, data.size(), 4);
+    put(out, name.size(), 2), put(out, 0, 2);
+    out += name + packed;
+    put(directory, 0x02014b50, 4), put(directory, 20, 2), put(directory, 20, 2);
+    put(directory, 0, 2), put(directory, deflated ? 8 : 0, 2), put(directory, 0, 4);
+    put(directory, crc, 4);
+    put(directory, zip64 ? 0xffffffff : packed.size(), 4);
+    put(directory, zip64 ? 0xffffffff : data.size(), 4);
+    put(directory, name.size(), 2), put(directory, zip64 ? 20 : 0, 2), put(directory, 0, 2);
+    put(directory, 0, 2), put(directory, 0, 2), put(directory, 0, 4);
+    put(directory, local, 4);
+    directory += name;
+    if (zip64)
+      put(directory, 1, 2), put(directory, 16, 2), put(directory, data.size(), 8),
+          put(directory, packed.size(), 8);
+  }
+  const std::size_t at = out.size();
+  out += directory;
+  put(out, 0x06054b50, 4), put(out, 0, 2), put(out, 0, 2), put(out, members.size(), 2);
+  put(out, members.size(), 2), put(out, directory.size(), 4), put(out, at, 4), put(out, 0, 2);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE(".npz: stored, deflated and zip64 members as NumPy writes them", "[io]") {
+  TempDir dir;
+  const std::string a = npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), }",
+                                  raw<double>({1, 2, 3, 4}));
+  const std::string b = npy_bytes("{'descr': '<i4', 'fortran_order': False, 'shape': (3,), }",
+                                  raw<std::int32_t>({7, 8, 9}));
+  for (bool deflate : {false, true})
+    for (bool zip64 : {false, true}) {
+      INFO("deflate " << deflate << " zip64 " << zip64);
+      dir.write("m.npz", zip_bytes({{"v_template.npy", a}, {"f.npy", b}}, deflate, zip64));
+      const auto members = io::read_npz(dir / "m.npz");
+      REQUIRE(members.size() == 2);
+      CHECK(members.at("v_template").shape == std::vector<std::size_t>{2, 2});
+      CHECK(members.at("v_template").values[3] == 4);
+      CHECK(members.at("f").values == std::vector<double>{7, 8, 9});
+    }
+  dir.write("bad.npz", zip_bytes({{"x.npy", "not an array"}}, false, false));
+  CHECK_THAT(error_message([&] { io::read_npz(dir / "bad.npz"); }),
+             Contains("bad.npz:x.npy") && Contains("not a .npy file"));
+  dir.write("text.npz", "hello, this is not a zip archive at all");
+  CHECK_THAT(error_message([&] { io::read_npz(dir / "text.npz"); }), Contains("not an .npz file"));
+  std::string cut = zip_bytes({{"v.npy", a}}, true, false);
+  cut.resize(cut.size() - 30);
+  dir.write("cut.npz", cut);
+  CHECK_THAT(error_message([&] { io::read_npz(dir / "cut.npz"); }), Contains("cut.npz"));
 }

@@ -4,7 +4,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
-find_package(nlohmann_json CONFIG REQUIRED)  # tiny_gltf.h includes <nlohmann/json.hpp>
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)  # tiny_gltf.h includes <nlohmann/json.hpp>
 
 add_library(copvk_io STATIC
   atomic_file.cpp
@@ -13,6 +14,7 @@ add_library(copvk_io STATIC
   mesh_gltf.cpp
   mesh_obj.cpp
   npy.cpp
+  npz.cpp
   umetrack_io.cpp)
 add_library(copvk::io ALIAS copvk_io)
 target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -21,5 +23,5 @@ target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(copvk_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(copvk_io
   PUBLIC copvk::engine copvk::optim
-  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(copvk_io PRIVATE -Wall -Wextra)

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
+#include <string_view>
 #include <functional>
 #include <numeric>
 #include <sstream>
@@ -87,32 +89,25 @@ std::string NpyArray::shape_text() const {
   return s + (shape.size() == 1 ? ",)" : ")");
 }
 
-NpyArray read_npy(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_file(path, "cannot open the .npy file");
-  char magic[6] = {};
-  in.read(magic, 6);
-  if (!in || std::memcmp(magic, kMagic, 6) != 0)
+NpyArray parse_npy(std::string_view bytes, const fs::path& path) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(bytes[i]); };
+  if (bytes.size() < 10 || bytes.substr(0, 6) != std::string_view(kMagic, 6))
     fail_file(path, "not a .npy file (it does not start with \\x93NUMPY)");
-  unsigned char version[2] = {};
-  in.read(reinterpret_cast<char*>(version), 2);
-  if (!in || version[0] < 1 || version[0] > 3)
-    fail_file(path, ".npy format version " + std::to_string(version[0]) +
+  const int version = byte(6);
+  if (version < 1 || version > 3)
+    fail_file(path, ".npy format version " + std::to_string(version) +
                         " is not supported; expected 1, 2 or 3");
-  std::uint32_t header_size = 0;
-  if (version[0] == 1) {
-    unsigned char b[2] = {};
-    in.read(reinterpret_cast<char*>(b), 2);
-    header_size = b[0] | (b[1] << 8);
+  std::size_t header_size = 0, header_start = 10;
+  if (version == 1) {
+    header_size = byte(8) | (byte(9) << 8);
   } else {
-    unsigned char b[4] = {};
-    in.read(reinterpret_cast<char*>(b), 4);
-    header_size = b[0] | (b[1] << 8) | (b[2] << 16) | (std::uint32_t(b[3]) << 24);
+    if (bytes.size() < 12) fail_file(path, "the .npy header is truncated");
+    header_size = byte(8) | (byte(9) << 8) | (byte(10) << 16) | (std::size_t(byte(11)) << 24);
+    header_start = 12;
   }
-  if (!in || header_size > (1u << 20)) fail_file(path, "the .npy header is truncated or too long");
-  std::string header(header_size, '\0');
-  in.read(header.data(), header_size);
-  if (!in) fail_file(path, "the .npy header is truncated");
+  if (header_size > (1u << 20) || header_start + header_size > bytes.size())
+    fail_file(path, "the .npy header is truncated or too long");
+  const std::string header(bytes.substr(header_start, header_size));
 
   NpyArray a;
   a.type = parse_type(path, dict_value(path, header, "descr"));
@@ -120,23 +115,20 @@ NpyArray read_npy(const fs::path& path) {
   if (order != "False")
     fail_file(path, "the array is in Fortran order; expected C order (fortran_order False)");
   a.shape = parse_shape(path, dict_value(path, header, "shape"));
-  const std::size_t n = a.size(), bytes = n * item_size(a.type);
-  for (std::size_t d : a.shape)
-    if (d != 0 && n / d > (std::size_t(1) << 40))
+  std::size_t n = 1;
+  for (std::size_t d : a.shape) {
+    if (d != 0 && n > (std::size_t(1) << 40) / d)
       fail_file(path, "the .npy shape " + a.shape_text() + " is implausibly large");
-  const std::streamoff data_start = in.tellg();
-  in.seekg(0, std::ios::end);
-  const std::streamoff data_bytes = in.tellg() - data_start;
-  if (data_bytes != std::streamoff(bytes))
-    fail_file(path, "holds " + std::to_string(data_bytes) + " bytes of data; shape " +
-                        a.shape_text() + " needs " + std::to_string(bytes));
-  in.seekg(data_start);
-  std::vector<char> raw(bytes);
-  in.read(raw.data(), static_cast<std::streamsize>(bytes));
-  if (!in) fail_file(path, "reading the array data failed");
+    n *= d;
+  }
+  const std::size_t need = n * item_size(a.type), have = bytes.size() - header_start - header_size;
+  if (have != need)
+    fail_file(path, "holds " + std::to_string(have) + " bytes of data; shape " + a.shape_text() +
+                        " needs " + std::to_string(need));
+  const char* raw = bytes.data() + header_start + header_size;
   a.values.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const char* p = raw.data() + i * item_size(a.type);
+    const char* p = raw + i * item_size(a.type);
     switch (a.type) {
       case NpyType::Float32: {
         float v;
@@ -162,6 +154,13 @@ NpyArray read_npy(const fs::path& path) {
     }
   }
   return a;
+}
+
+NpyArray read_npy(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail_file(path, "cannot open the .npy file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_npy(bytes, path);
 }
 
 void write_npy(const fs::path& path, const std::vector<std::size_t>& shape,

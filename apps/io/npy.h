@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace copvk::io {
@@ -22,6 +23,8 @@ struct NpyArray {
 };
 
 NpyArray read_npy(const std::filesystem::path& path);
+// The same from the bytes of a .npy file (an .npz member); `shown_as` names it in errors.
+NpyArray parse_npy(std::string_view bytes, const std::filesystem::path& shown_as);
 
 // Writes `values` (C order) as float32 or float64 with the given shape, atomically.
 void write_npy(const std::filesystem::path& path, const std::vector<std::size_t>& shape,
