@@ -26,6 +26,7 @@ add_executable(copvk_tests
   test_roi_crop.cpp
   test_results.cpp
   test_umetrack.cpp
+  test_mano.cpp
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp)

@@ -1,6 +1,13 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+# The MANO contact regions, embedded so the installed tool needs no data files.
+set(mano_regions ${PROJECT_SOURCE_DIR}/assets/mano_contact_regions.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${mano_regions})
+file(READ ${mano_regions} MANO_REGIONS_JSON)
+configure_file(mano_regions.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/mano_regions.cpp @ONLY)
 add_executable(copvk
+  ${CMAKE_CURRENT_BINARY_DIR}/mano_regions.cpp
+  cmd_mano_topology.cpp
   main.cpp
   interrupt.cpp
   number_lists.cpp
@@ -14,5 +21,6 @@ add_executable(copvk
 target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj")
+target_include_directories(copvk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(copvk PRIVATE -Wall -Wextra)
 install(TARGETS copvk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

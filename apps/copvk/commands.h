@@ -8,4 +8,5 @@ void add_render_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_timelines_command(CLI::App& app);
+void add_mano_topology_command(CLI::App& app);
 }  // namespace copvk::cli

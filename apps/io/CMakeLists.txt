@@ -15,6 +15,7 @@ add_library(copvk_io STATIC
   mesh_obj.cpp
   npy.cpp
   npz.cpp
+  mano_io.cpp
   umetrack_io.cpp)
 add_library(copvk::io ALIAS copvk_io)
 target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -54,6 +54,16 @@ run 0 "right (12 vertices, detected in 3 frames)" validate "$dir/numpy-bundle"
 "$python" "$(dirname "$0")/write_bundle.py" "$dir/broken-bundle" --broken || fail "write_bundle.py failed"
 run 2 "right_vertices.npy: shape (3, 12, 3); expected (F, V, 3) with F = 4" validate "$dir/broken-bundle"
 run 2 "12.png is 72x60; expected the camera's 80x60" validate "$dir/broken-bundle"
+# MANO: a MANO-shaped pickle with chumpy arrays converts (scripts/mano_to_npz.py), and
+# mano-topology writes the bundle's hand_topology.json from it with the shipped contact regions.
+"$python" "$(dirname "$0")/write_fake_mano_pkl.py" "$dir/mano.pkl" || fail "write_fake_mano_pkl.py failed"
+"$python" "$(dirname "$0")/../../scripts/mano_to_npz.py" "$dir/mano.pkl" "$dir/mano.npz" >"$dir/conv" 2>&1 ||
+  fail "mano_to_npz.py failed: $(cat "$dir/conv")"
+run 0 "1538 faces, 8 contact regions" mano-topology "$dir/mano.npz" -o "$dir/hand_topology.json"
+grep -q '"fingertip_regions":5' "$dir/hand_topology.json" || fail "hand_topology.json lacks fingertip_regions"
+run 2 "not an .npz file" mano-topology "$dir/numpy-bundle/right_T.npy"
+"$python" -c "import numpy as np; np.savez('$dir/other.npz', a=np.zeros(3))"
+run 2 "has no 'v_template' array" mano-topology "$dir/other.npz"
 run 2 "does not exist" validate "$dir/no-bundle"
 mkdir -p "$dir/v2" && echo '{"copvk_hit": 2}' >"$dir/v2/hit.json"
 run 2 "format version 2 is not supported" validate "$dir/v2"
