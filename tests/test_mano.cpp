@@ -5,7 +5,10 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include <cstdlib>
+
 #include "copvk/optim/mano_hand.h"
+#include "io/mano_io.h"
 
 using namespace copvk;
 
@@ -147,4 +150,25 @@ TEST_CASE("MANO: pose blend shapes, PCA poses and the mean hand", "[optim]") {
   for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i] == Approx(b[i]).margin(1e-12));
   pca.hand_pose.assign(46, 0.0);
   CHECK_THROWS(mano_full_hand_pose(m, pca));
+}
+
+// Only with the real model, which cannot be shipped: convert MANO_RIGHT.pkl with
+// scripts/mano_to_npz.py, then run COPVK_MANO_MODEL=right.npz copvk_tests "[.mano]".
+TEST_CASE("MANO: the real model, where the user points to one", "[.mano]") {
+  const char* path = std::getenv("COPVK_MANO_MODEL");
+  if (!path) FAIL("set COPVK_MANO_MODEL to a model converted by scripts/mano_to_npz.py");
+  const ManoModel m = io::load_mano_npz(path);
+  CHECK(m.vertex_count() == 778);
+  CHECK(m.faces.size() == 1538 * 3);
+  ManoParams flat;
+  flat.flat_hand_mean = true;
+  const ManoOutput rest = mano_forward(m, flat);
+  double extent = 0;
+  for (std::size_t u = 0; u < m.vertex_count(); ++u) {
+    for (int c = 0; c < 3; ++c)
+      CHECK(rest.vertices[3 * u + c] == Approx(m.v_template[3 * u + c]).margin(1e-12));
+    extent = std::max(extent, (at(rest.vertices, u) - at(rest.joints, 0)).norm());
+  }
+  CHECK(extent > 0.12);  // an adult hand, wrist to fingertip, in metres
+  CHECK(extent < 0.25);
 }
