@@ -41,7 +41,7 @@ target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::o
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).
 set(test_environment "COPVK_VALIDATION=1")
 catch_discover_tests(copvk_tests
-  TEST_SPEC "~[data]"
+  TEST_SPEC "~[data]~[.mano]"  # [.mano] needs the user's own MANO model
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES ENVIRONMENT "${test_environment}" LABELS engine)
 catch_discover_tests(copvk_tests
