@@ -59,7 +59,8 @@ def main():
         a = as_array(model[key], key)
         if a.ndim != len(shape) or any(s is not None and s != d for s, d in zip(shape, a.shape)):
             raise SystemExit(f"mano_to_npz: {key} has shape {a.shape}; expected {shape}")
-        out[key] = a.astype(np.int64) if key in ("f", "kintree_table") else a.astype(np.float64)
+        # C order: scipy's toarray() gives Fortran order, which copvk's reader rejects.
+        out[key] = np.ascontiguousarray(a, dtype=np.int64 if key in ("f", "kintree_table") else np.float64)
     out["kintree_table"][0, 0] = -1  # MANO stores the root's parent as 2^32 - 1
     np.savez(sys.argv[2], **out)
     print(f"wrote {sys.argv[2]}: {out['v_template'].shape[0]} vertices, {out['f'].shape[0]} faces")

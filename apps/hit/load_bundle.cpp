@@ -1,6 +1,5 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "copvk/engine/error.h"
 #include "hit/bundle.h"

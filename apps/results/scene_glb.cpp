@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "copvk/engine/error.h"
