@@ -73,9 +73,12 @@ TEST_CASE("poses: every frame once, optimised frames kept, the rest interpolated
   CHECK(poses[2].T_camera_from_object[3] == Approx(world_x - 0.02));
   // World poses compose the camera's.
   CHECK(poses[5].T_world_from_object[3] == Approx(0.05 + 0.06));
-  for (const auto& p : poses)
-    CHECK(results::multiply(results::inverse_rigid(p.T_camera_from_object),
-                            p.T_camera_from_object)[0] == Approx(1));
+  // The rigid helpers: a transform times its inverse is the identity.
+  for (const auto& p : poses) {
+    const Matrix4 id =
+        results::multiply(results::inverse_rigid(p.T_camera_from_object), p.T_camera_from_object);
+    for (int k = 0; k < 16; ++k) CHECK(id[k] == Approx(results::identity4()[k]).margin(1e-12));
+  }
 
   results::write_poses_json(dir / "poses.json", poses);
   const auto doc = nlohmann::json::parse(test::read_file(dir / "poses.json"));

@@ -76,16 +76,18 @@ TEST_CASE("ROI: a crop rendered with its intrinsics matches the image rendered w
   const auto image = whole.render(std::span(&full, 1));
   const auto patch = part.render(std::span(&cropped, 1));
   double covered = 0;
+  std::size_t compared = 0;
   for (int v = 0; v < R; ++v)
     for (int u = 0; u < R; ++u) {
       const SourcePixel p = crop_source(*crop, R, u, v);
-      const float expected = p.x >= 0 && p.y >= 0 && p.x < W && p.y < H
-                                 ? image[std::size_t(p.y) * W + std::size_t(p.x)]
-                                 : patch[std::size_t(v) * R + u];  // off the image: not compared
-      CHECK(patch[std::size_t(v) * R + u] == Approx(expected).margin(1e-4));
+      if (p.x < 0 || p.y < 0 || p.x >= W || p.y >= H) continue;  // off the image
+      CHECK(patch[std::size_t(v) * R + u] ==
+            Approx(image[std::size_t(p.y) * W + std::size_t(p.x)]).margin(1e-4));
       covered += patch[std::size_t(v) * R + u];
+      ++compared;
     }
-  CHECK(covered > 50);  // the ball is in the crop
+  CHECK(compared == std::size_t(R) * (R - 8));  // rows above the image (top = -8) are off it
+  CHECK(covered > 50);                          // the ball is in the crop
 }
 
 TEST_CASE("ROI: labels: object wins, occluders and off-image pixels are ignored", "[optim]") {
