@@ -11,6 +11,7 @@ add_library(copvk_engine STATIC
   src/mesh_topology.cpp
   src/geometry_energies.cpp
   src/culling_bounds.cpp
+  src/depth_rasterizer.cpp
   $<TARGET_OBJECTS:copvk_shaders>
 )
 add_library(copvk::engine ALIAS copvk_engine)

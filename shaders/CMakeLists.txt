@@ -19,6 +19,7 @@ set(COPVK_SHADERS
   push_energy
   pull_nearest
   pull_energy
+  depth_raster
 )
 set(COPVK_SORT_SIZES 8 16 32 64 128)
 set(COPVK_SHADER_TARGET_ENV vulkan1.2)

@@ -3,7 +3,8 @@ include(Catch)
 
 add_library(copvk_reference STATIC
   reference/soft_silhouette_reference.cpp
-  reference/geometry_reference.cpp)
+  reference/geometry_reference.cpp
+  reference/depth_raster_reference.cpp)
 target_include_directories(copvk_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(copvk_reference PUBLIC copvk::engine)
 
@@ -29,7 +30,8 @@ add_executable(copvk_tests
   test_mano.cpp
   test_geometry.cpp
   test_pose_gradients.cpp
-  test_segment_energies.cpp)
+  test_segment_energies.cpp
+  test_depth_raster.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
