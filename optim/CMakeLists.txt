@@ -6,7 +6,9 @@ add_library(copvk_optim STATIC
   src/segment_energies.cpp
   src/roi_crop.cpp
   src/umetrack_hand.cpp
-  src/mano_hand.cpp)
+  src/mano_hand.cpp
+  src/mesh_distance.cpp
+  src/kabsch.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

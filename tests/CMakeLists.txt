@@ -31,7 +31,8 @@ add_executable(copvk_tests
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp
-  test_depth_raster.cpp)
+  test_depth_raster.cpp
+  test_mesh_distance.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
