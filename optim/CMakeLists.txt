@@ -7,6 +7,8 @@ add_library(copvk_optim STATIC
   src/roi_crop.cpp
   src/umetrack_hand.cpp
   src/mano_hand.cpp
+  src/copvk_hand.cpp
+  src/copvk_hand_geometry.cpp
   src/mesh_distance.cpp
   src/kabsch.cpp)
 add_library(copvk::optim ALIAS copvk_optim)

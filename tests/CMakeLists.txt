@@ -31,6 +31,7 @@ add_executable(copvk_tests
   test_geometry.cpp
   test_pose_gradients.cpp
   test_segment_energies.cpp
+  test_copvk_hand.cpp
   test_depth_raster.cpp
   test_mesh_distance.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).

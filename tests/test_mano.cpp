@@ -73,6 +73,25 @@ TEST_CASE("MANO: the flat rest pose is the template, shaped by the betas", "[opt
   }
 }
 
+TEST_CASE("MANO: the hand mesh carries the posed vertices, normals and the given regions",
+          "[optim]") {
+  const ManoModel m = synthetic_mano(40, 1, true);
+  ManoParams p;
+  p.betas = {0.5, -1, 0, 0, 0, 0, 0, 0, 0, 0};
+  p.hand_pose[4] = 0.7;
+  const std::vector<std::vector<std::uint32_t>> regions = {{1, 2}, {3}, {4}, {5},
+                                                           {6},    {7}, {8}, {9}};
+  const HandMesh mesh = mano_hand_mesh(m, p, regions);
+  CHECK(mesh.vertices == mano_forward(m, p).vertices);
+  CHECK(mesh.faces == m.faces);
+  CHECK(mesh.contact_regions == regions);
+  REQUIRE(mesh.normals.size() == mesh.vertices.size());
+  for (std::size_t v = 0; v < mesh.normals.size(); v += 3) {
+    const double n = std::hypot(mesh.normals[v], mesh.normals[v + 1], mesh.normals[v + 2]);
+    CHECK((n == Approx(1).margin(1e-5) || n == 0));
+  }
+}
+
 TEST_CASE("MANO: the global rotation turns the whole hand about the root joint", "[optim]") {
   const ManoModel m = synthetic_mano(40, 2, false);
   ManoParams p;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <random>
+#include <set>
 
 #include "copvk/optim/umetrack_hand.h"
 #include "io/umetrack_io.h"
@@ -145,4 +146,55 @@ TEST_CASE("UmeTrack files: errors name the file and what was expected", "[io]") 
   dir.write("u.jsonl", "{\"timestamp_ns\": 1}\n");
   CHECK_THAT(test::error_message([&] { io::load_umetrack_trajectory(dir / "u.jsonl"); }),
              Contains("u.jsonl:1: not a UmeTrack pose line"));
+}
+
+TEST_CASE("UmeTrack: derived contact regions are fingertip pads and palm areas", "[data]") {
+  if (!shared_data_available()) return;
+  const UmeTrackModel m =
+      io::load_umetrack_model(kSharedData / "hands/umetrack/generic_hand_model.json");
+  const auto regions = umetrack_contact_regions(m);
+  REQUIRE(regions.size() == 8);
+  std::set<std::uint32_t> seen;
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    INFO("region " << r << ": " << regions[r].size() << " vertices");
+    CHECK(regions[r].size() >= (r < 5 ? 5u : 8u));
+    CHECK(regions[r].size() <= (r < 5 ? 30u : 90u));
+    for (std::uint32_t v : regions[r]) REQUIRE(seen.insert(v).second);  // disjoint
+  }
+  const auto centroid = [](const std::vector<double>& vertices,
+                           const std::vector<std::uint32_t>& idx) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (std::uint32_t v : idx)
+      c += Eigen::Vector3d(vertices[3 * v], vertices[3 * v + 1], vertices[3 * v + 2]);
+    return Eigen::Vector3d(c / double(idx.size()));
+  };
+  // Pads lie near their finger's last joint-to-tip bone: within 2.5 cm of the distal joint, and
+  // on the side the finger flexes toward, so flexing the distal joint presses them forward.
+  const std::array<double, 16> I = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const std::vector<double> rest = pose_umetrack(m, std::vector<double>(22, 0.0), I, false);
+  for (int f = 0; f < 5; ++f) {
+    INFO("finger " << f);
+    const auto& j = m.joint_rest_positions[4 * f + 3];
+    const Eigen::Vector3d pad = centroid(rest, regions[f]);
+    CHECK((pad - Eigen::Vector3d(j[0], j[1], j[2])).norm() < 0.025);
+    std::vector<double> angles(22, 0.0);
+    angles[4 * f + 3] = 0.4;
+    const Eigen::Vector3d flexed = centroid(pose_umetrack(m, angles, I, false), regions[f]);
+    const Eigen::Vector3d bone_end = pad - Eigen::Vector3d(j[0], j[1], j[2]);
+    CHECK((flexed - pad).norm() > 0.002);
+    CHECK((flexed - pad).normalized().dot(bone_end.normalized()) < 0.5);  // it swings, not slides
+  }
+  // The palm areas: distal ones nearer the fingers than the proximal one, index side apart from
+  // the pinky side.
+  const Eigen::Vector3d index_side = centroid(rest, regions[5]),
+                        pinky_side = centroid(rest, regions[6]),
+                        proximal = centroid(rest, regions[7]);
+  const auto& mcp = m.joint_rest_positions[8];
+  const Eigen::Vector3d along = Eigen::Vector3d(mcp[0], mcp[1], mcp[2]).normalized();
+  CHECK(index_side.dot(along) > proximal.dot(along));
+  CHECK(pinky_side.dot(along) > proximal.dot(along));
+  CHECK((index_side - pinky_side).norm() > 0.015);
+  const HandMesh mesh = umetrack_hand_mesh(m, std::vector<double>(22, 0.0), I, true);
+  CHECK(mesh.contact_regions == regions);
+  CHECK(mesh.normals.size() == mesh.vertices.size());
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include "copvk/engine/error.h"
+#include "copvk/optim/mesh_normals.h"
 
 namespace copvk {
 namespace {
@@ -88,6 +89,17 @@ ManoOutput mano_forward(const ManoModel& m, const ManoParams& p) {
     out.joints.insert(out.joints.end(), {g[0], g[1], g[2]});
   }
   return out;
+}
+
+HandMesh mano_hand_mesh(const ManoModel& model, const ManoParams& p,
+                        std::vector<std::vector<std::uint32_t>> contact_regions) {
+  HandMesh mesh;
+  mesh.vertices = mano_forward(model, p).vertices;
+  mesh.faces = model.faces;
+  const std::vector<float> vf(mesh.vertices.begin(), mesh.vertices.end());
+  mesh.normals = angle_weighted_normals(vf, mesh.faces);
+  mesh.contact_regions = std::move(contact_regions);
+  return mesh;
 }
 
 }  // namespace copvk

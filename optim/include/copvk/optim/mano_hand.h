@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "copvk/optim/hand_mesh.h"
+
 namespace copvk {
 
 struct ManoModel {
@@ -43,5 +45,9 @@ struct ManoOutput {
 // The full 45-value hand pose (mean added unless flat) of `p`.
 std::vector<double> mano_full_hand_pose(const ManoModel& model, const ManoParams& p);
 ManoOutput mano_forward(const ManoModel& model, const ManoParams& p);
+// The posed hand as every hand model gives it; MANO ships no contact regions, so they come from
+// the caller (copvk ships the authors' lists, assets/mano_contact_regions.json).
+HandMesh mano_hand_mesh(const ManoModel& model, const ManoParams& p,
+                        std::vector<std::vector<std::uint32_t>> contact_regions);
 
 }  // namespace copvk

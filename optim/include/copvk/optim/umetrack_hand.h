@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include "copvk/optim/hand_mesh.h"
+
 namespace copvk {
 
 struct UmeTrackModel {
@@ -33,5 +35,18 @@ std::vector<double> pose_umetrack(const UmeTrackModel& model, std::span<const do
 
 // The triangles, wound outwards for the given side.
 std::vector<std::uint32_t> umetrack_triangles(const UmeTrackModel& model, bool right_hand);
+
+// Contact regions in SPEC.md's layout (thumb, index, middle, ring, pinky fingertip pads, then
+// the distal palm under the index and middle fingers, under the ring and pinky fingers, and the
+// proximal palm), derived from the model since UmeTrack ships none: a pad is the vertices bound
+// mostly to a finger's last bone whose rest normals face the way that bone's joint flexes it; the
+// palm areas are the palm-bound vertices whose normals face the palm's side (the way the fingers
+// flex), split at 60 % of the palm's length and between the middle and ring fingers. The same
+// indices serve both sides.
+std::vector<std::vector<std::uint32_t>> umetrack_contact_regions(const UmeTrackModel& model);
+
+// The posed hand in the frame `T_world_from_wrist` maps into, as every hand model gives it.
+HandMesh umetrack_hand_mesh(const UmeTrackModel& model, std::span<const double> joint_angles,
+                            const std::array<double, 16>& T_world_from_wrist, bool right_hand);
 
 }  // namespace copvk
