@@ -1,6 +1,7 @@
 add_subdirectory(io)
 add_subdirectory(hit)
 add_subdirectory(results)
+add_subdirectory(synth)
 if(COPVK_BUILD_APPS)
   add_subdirectory(copvk)
 endif()

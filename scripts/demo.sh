@@ -1,20 +1,16 @@
 #!/usr/bin/env bash
-# The main job on the bundled sample: installs what is needed, builds, renders the sample mug's
-# soft silhouette under a few poses into out/demo/, and prints the benchmark line.
+# The main job on a generated sample: installs what is needed, builds, generates a synthetic
+# hand interaction timeline with ground truth (out/demo/sample_hit, docs/synthetic.md),
+# validates it, and prints the renderer's benchmark line.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 copvk=build/apps/copvk/copvk
-mkdir -p out/demo
 $copvk devices
-poses=(
-  "1,0,0,0,0,1,0,0,0,0,1,0.35,0,0,0,1"
-  "1,0,0,0,0,0,-1,0.03,0,1,0,0.35,0,0,0,1"
-  "0.707,-0.707,0,0,0.5,0.5,-0.707,0.02,0.5,0.5,0.707,0.3,0,0,0,1"
-)
-for i in "${!poses[@]}"; do
-  $copvk render --mesh assets/sample_mug.obj --K 400,400,128,128 --size 256,256 \
-    --pose "${poses[$i]}" --out "out/demo/silhouette_$i.png"
-done
+rm -rf out/demo/sample_hit
+mkdir -p out/demo
+$copvk synth -o out/demo/sample_hit --seed 1 --frames 150 --category mug
+$copvk validate out/demo/sample_hit
+echo "frames: out/demo/sample_hit/images/, masks: out/demo/sample_hit/masks/, ground truth: out/demo/sample_hit/gt_*"
 $copvk bench render --mesh assets/sample_mug.obj --size 256 --batch 64 --repeat 1

@@ -33,13 +33,14 @@ add_executable(copvk_tests
   test_segment_energies.cpp
   test_copvk_hand.cpp
   test_depth_raster.cpp
-  test_mesh_distance.cpp)
+  test_mesh_distance.cpp
+  test_synth.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit copvk::results Catch2::Catch2
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit copvk::results copvk::synth Catch2::Catch2
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).
@@ -68,3 +69,7 @@ add_test(NAME find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -P ${PROJECT_SOURCE_DIR}/cmake/test_package.cmake)
 set_tests_properties(find_package PROPERTIES LABELS engine ENVIRONMENT "${test_environment}")
+
+add_test(NAME cli_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_data.sh $<TARGET_FILE:copvk>
+                               ${PROJECT_SOURCE_DIR}/../shared/data)
+set_tests_properties(cli_data PROPERTIES LABELS data ENVIRONMENT "${test_environment}" SKIP_RETURN_CODE 77)

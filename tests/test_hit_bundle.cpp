@@ -30,6 +30,10 @@ std::string problems_after(const std::function<void(HitFixture&)>& breakage) {
   return error_message([&] { hit::load_bundle(dir.path()); });
 }
 
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+}
+
 std::vector<double> scaled_rotation() { return {2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
 
 }  // namespace
@@ -150,6 +154,23 @@ TEST_CASE("HIT bundle: broken bundles name the file, the JSON path and what was 
        [](HitFixture& f) { f.doc["frames"][3].erase("T_world_from_camera"); },
        {"hit.json: frames: the timeline has static segments, so every frame needs "
         "T_world_from_camera; 1 lack it, first frame 103"}},
+      {"ground-truth hand with another vertex count",
+       [](HitFixture& f) {
+         io::write_npy(f.dir / "gt_left.npy", {6, 9, 3}, std::vector<double>(162, 0.0));
+         f.doc["ground_truth"]["hands"] = {{"left", {{"vertices", "gt_left.npy"}}}};
+       },
+       {"gt_left.npy: has 9 vertices per frame; hands.left has 10"}},
+      {"ground-truth contacts out of range and short",
+       [](HitFixture& f) {
+         io::write_npy(f.dir / "gt_left.npy", {6, 10, 3}, std::vector<double>(180, 0.0));
+         write_text(f.dir / "gt_contacts.json", R"({"frames": [[0], [1], [2], [3], [4], [10]]})");
+         write_text(f.dir / "gt_short.json", R"({"frames": [[0]]})");
+         f.doc["ground_truth"]["hands"] = {
+             {"left", {{"vertices", "gt_left.npy"}, {"contacts", "gt_contacts.json"}}},
+             {"right", {{"vertices", "gt_left.npy"}, {"contacts", "gt_short.json"}}}};
+       },
+       {"gt_contacts.json: frames[5]: expected a list of vertex indices below 10",
+        "gt_short.json: frames: expected an array of 6 lists of hand vertex indices"}},
       {"hand vertices for the wrong number of frames",
        [](HitFixture& f) {
          io::write_npy(f.dir / "left_vertices.npy", {5, 10, 3}, std::vector<double>(150, 0.0));

@@ -57,6 +57,17 @@ TEST_CASE("OBJ: a single triangle", "[io]") {
   CHECK(vertex(mesh, 1) == std::vector<float>{1, 0, 0});
 }
 
+TEST_CASE("OBJ: write_obj round-trips a mesh exactly", "[io]") {
+  TempDir dir;
+  TriangleMesh mesh;
+  mesh.vertices = {0.1f, -2.5e-4f, 3.0f, 1.0f / 3.0f, 7e-8f, -0.25f, 12345.678f, 0, 1};
+  mesh.faces = {0, 1, 2, 2, 1, 0};
+  copvk::io::write_obj(dir / "out.obj", mesh);
+  const TriangleMesh back = copvk::io::load_mesh(dir / "out.obj");
+  CHECK(back.vertices == mesh.vertices);
+  CHECK(back.faces == mesh.faces);
+}
+
 TEST_CASE("OBJ: polygons are fan-triangulated", "[io]") {
   TempDir dir;
   SECTION("quad -> 2 triangles") {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "copvk/optim/umetrack_hand.h"
+#include "io/hot3d_io.h"
 #include "io/umetrack_io.h"
 #include "shared_data.h"
 #include "support/files.h"
@@ -197,4 +198,51 @@ TEST_CASE("UmeTrack: derived contact regions are fingertip pads and palm areas",
   const HandMesh mesh = umetrack_hand_mesh(m, std::vector<double>(22, 0.0), I, true);
   CHECK(mesh.contact_regions == regions);
   CHECK(mesh.normals.size() == mesh.vertices.size());
+}
+
+TEST_CASE("HOT3D pose tables and camera models: read, and errors name the file and line", "[io]") {
+  test::TempDir dir;
+  const std::string header =
+      "object_uid,timestamp[ns],t_wo_x[m],t_wo_y[m],t_wo_z[m],q_wo_w,q_wo_x,q_wo_y,q_wo_z\n";
+  dir.write("poses.csv", header + "7,100,0.1,0.2,0.3,0,0,0,1.5\n");
+  const auto poses = io::load_hot3d_pose_csv(dir / "poses.csv");
+  REQUIRE(poses.size() == 1);
+  CHECK(poses[0].uid == "7");
+  CHECK(poses[0].timestamp_ns == 100);
+  // q = (0, 0, 0, 1.5) normalises to a half turn about z.
+  const std::array<double, 16> want = {-1, 0, 0, 0.1, 0, -1, 0, 0.2, 0, 0, 1, 0.3, 0, 0, 0, 1};
+  for (int i = 0; i < 16; ++i)
+    CHECK(poses[0].T_world_from_local[i] == Approx(want[i]).margin(1e-12));
+  dir.write("bad_header.csv", "uid,t\n");
+  CHECK_THAT(test::error_message([&] { io::load_hot3d_pose_csv(dir / "bad_header.csv"); }),
+             Contains("bad_header.csv:1: expected the header object_uid,timestamp[ns]"));
+  dir.write("bad_q.csv", header + "7,100,0,0,0,0,0,0,0\n");
+  CHECK_THAT(test::error_message([&] { io::load_hot3d_pose_csv(dir / "bad_q.csv"); }),
+             Contains("bad_q.csv:2: q_wo_wxyz is not a rotation quaternion"));
+  dir.write("short.csv", header + "7,100,0,0\n");
+  CHECK_THAT(test::error_message([&] { io::load_hot3d_pose_csv(dir / "short.csv"); }),
+             Contains("short.csv:2: expected 9 comma-separated values"));
+  dir.write("cams.json", R"([{"label": "a", "projectionModelType": "PINHOLE", "imageWidth": 64,
+      "imageHeight": 48, "projectionParams": [50, 51, 32, 24],
+      "T_Device_Camera": {"translation_xyz": [1, 2, 3], "quaternion_wxyz": [1, 0, 0, 0]}}])");
+  const auto cams = io::load_hot3d_camera_models(dir / "cams.json");
+  REQUIRE(cams.size() == 1);
+  CHECK(cams[0].fy == 51);
+  CHECK(cams[0].T_device_from_camera[7] == 2);
+  dir.write("cams_bad.json", R"([{"label": "a"}])");
+  CHECK_THAT(test::error_message([&] { io::load_hot3d_camera_models(dir / "cams_bad.json"); }),
+             Contains("cams_bad.json: [0]: expected label, projectionModelType"));
+}
+
+TEST_CASE("HOT3D sample: headset poses and Quest 3 cameras read", "[data]") {
+  if (!shared_data_available()) return;
+  const auto dir = kSharedData / "hot3d_sample/Quest3/P0002_273c2819";
+  const auto headset = io::load_hot3d_pose_csv(dir / "headset_trajectory.csv");
+  CHECK(headset.size() == 15);
+  const auto cams = io::load_hot3d_camera_models(dir / "camera_models.json");
+  REQUIRE(cams.size() == 2);
+  CHECK(cams[0].label == "camera-slam-left");
+  CHECK(cams[0].width == 1280);
+  CHECK(cams[0].height == 1024);
+  CHECK(cams[0].fx == Approx(504.593));
 }

@@ -17,8 +17,10 @@ add_executable(copvk
   cmd_bench.cpp
   bench_geometry.cpp
   cmd_validate.cpp
-  cmd_timelines.cpp)
-target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit CLI11::CLI11 nlohmann_json::nlohmann_json)
+  cmd_timelines.cpp
+  cmd_synth.cpp
+  cmd_umetrack_overlay.cpp)
+target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj")
 target_include_directories(copvk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

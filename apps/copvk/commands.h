@@ -9,4 +9,6 @@ void add_bench_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_timelines_command(CLI::App& app);
 void add_mano_topology_command(CLI::App& app);
+void add_synth_command(CLI::App& app);
+void add_umetrack_overlay_command(CLI::App& app);
 }  // namespace copvk::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   copvk::cli::add_validate_command(app);
   copvk::cli::add_timelines_command(app);
   copvk::cli::add_mano_topology_command(app);
+  copvk::cli::add_synth_command(app);
+  copvk::cli::add_umetrack_overlay_command(app);
   copvk::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);

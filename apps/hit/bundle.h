@@ -69,9 +69,19 @@ struct Segment {
   std::size_t first_index = 0, last_index = 0;  // into Bundle::frames
 };
 
+// The exact hand of one side, where the bundle has it (generated data, datasets with 3D hands).
+struct GroundTruthHand {
+  std::size_t vertex_count = 0;
+  std::vector<float> vertices;  // F x V x 3, camera frame, metres
+  // F lists of hand vertices in contact with the object (SPEC.md's 1 cm rule), or empty.
+  std::vector<std::vector<std::uint32_t>> contacts;
+};
+
 struct GroundTruth {
   std::vector<std::optional<Matrix4>> T_world_from_object;  // F, or empty; nullopt = unknown
+  std::vector<std::optional<Matrix4>> T_world_from_camera;  // F, or empty
   std::optional<std::filesystem::path> object_mesh;
+  std::map<std::string, GroundTruthHand> hands;  // by side
 };
 
 struct Bundle {

@@ -558,11 +558,19 @@ class Loader {
       f.problem("ground_truth", "expected an object, got " + describe(*gt));
       return;
     }
-    f.unknown_members(*gt, "ground_truth", {"T_world_from_object", "object_mesh"}, bundle.warnings);
+    f.unknown_members(*gt, "ground_truth",
+                      {"T_world_from_object", "T_world_from_camera", "object_mesh", "hands"},
+                      bundle.warnings);
     GroundTruth g;
-    if (auto file = named_file(*gt, "T_world_from_object", "ground_truth", false))
-      if (auto a = frame_array(*file, "ground_truth.T_world_from_object", {4, 4}, "(F, 4, 4)"))
-        if (auto poses = transforms(*a, *file)) g.T_world_from_object = std::move(*poses);
+    const auto read_poses = [&](const std::string& key, std::vector<std::optional<Matrix4>>& to) {
+      if (auto file = named_file(*gt, key, "ground_truth", false))
+        if (auto a = frame_array(*file, "ground_truth." + key, {4, 4}, "(F, 4, 4)"))
+          if (auto poses = transforms(*a, *file)) to = std::move(*poses);
+    };
+    read_poses("T_world_from_object", g.T_world_from_object);
+    read_poses("T_world_from_camera", g.T_world_from_camera);
+    if (const json* hands = f.member(*gt, "hands", "ground_truth", false))
+      read_ground_truth_hands(*hands, g);
     if (auto mesh = named_file(*gt, "object_mesh", "ground_truth", false)) {
       try {
         io::load_mesh(*mesh, &bundle.warnings);
@@ -572,6 +580,88 @@ class Loader {
       }
     }
     bundle.ground_truth = std::move(g);
+  }
+
+  void read_ground_truth_hands(const json& hands, GroundTruth& g) {
+    if (!hands.is_object()) {
+      f.problem("ground_truth.hands",
+                "expected {\"left\": ..., \"right\": ...}, got " + describe(hands));
+      return;
+    }
+    for (const auto& [side, h] : hands.items()) {
+      const std::string at = "ground_truth.hands." + side;
+      if (side != "left" && side != "right") {
+        f.problem(at, "expected the side \"left\" or \"right\"");
+        continue;
+      }
+      if (!h.is_object()) {
+        f.problem(at, "expected {\"vertices\", \"contacts\"}, got " + describe(h));
+        continue;
+      }
+      f.unknown_members(h, at, {"vertices", "contacts"}, bundle.warnings);
+      const auto vert_file = named_file(h, "vertices", at, true);
+      if (!vert_file) continue;
+      const auto vertices = frame_array(*vert_file, at + ".vertices", {0, 3}, "(F, V, 3)");
+      if (!vertices) continue;
+      GroundTruthHand hand;
+      hand.vertex_count = vertices->shape[1];
+      const auto track = bundle.hands.find(side);
+      if (track != bundle.hands.end() && track->second.vertex_count != hand.vertex_count) {
+        problems.add(*vert_file, "",
+                     "has " + std::to_string(hand.vertex_count) + " vertices per frame; hands." +
+                         side + " has " + std::to_string(track->second.vertex_count));
+        continue;
+      }
+      bool finite = true;
+      for (double v : vertices->values) finite = finite && std::isfinite(v);
+      if (!finite) {
+        problems.add(*vert_file, "", "expected finite ground-truth hand vertices");
+        continue;
+      }
+      hand.vertices.assign(vertices->values.begin(), vertices->values.end());
+      if (auto file = named_file(h, "contacts", at, false)) {
+        auto contacts = read_contacts(*file, hand.vertex_count);
+        if (!contacts) continue;
+        hand.contacts = std::move(*contacts);
+      }
+      g.hands[side] = std::move(hand);
+    }
+  }
+
+  // {"threshold_m": 0.01, "frames": [[vertex indices], ...]}, one list per frame.
+  std::optional<std::vector<std::vector<std::uint32_t>>> read_contacts(const fs::path& file,
+                                                                       std::size_t vertex_count) {
+    json doc;
+    try {
+      doc = read_json_file(file, "contact file");
+    } catch (const Error& e) {
+      problems.add(file, "", e.what());
+      return std::nullopt;
+    }
+    const json* frames = doc.is_object() && doc.contains("frames") ? &doc["frames"] : nullptr;
+    if (!frames || !frames->is_array() || frames->size() != frame_count()) {
+      problems.add(file, "frames",
+                   "expected an array of " + std::to_string(frame_count()) +
+                       " lists of hand vertex indices, one per frame");
+      return std::nullopt;
+    }
+    std::vector<std::vector<std::uint32_t>> out;
+    for (std::size_t t = 0; t < frames->size(); ++t) {
+      const json& list = (*frames)[t];
+      std::vector<std::uint32_t> indices;
+      bool ok = list.is_array();
+      for (std::size_t i = 0; ok && i < list.size(); ++i) {
+        ok = list[i].is_number_unsigned() && list[i].get<std::uint64_t>() < vertex_count;
+        if (ok) indices.push_back(list[i].get<std::uint32_t>());
+      }
+      if (!ok) {
+        problems.add(file, index_path("frames", t),
+                     "expected a list of vertex indices below " + std::to_string(vertex_count));
+        return std::nullopt;
+      }
+      out.push_back(std::move(indices));
+    }
+    return out;
   }
 };
 

@@ -16,7 +16,9 @@ add_library(copvk_io STATIC
   npy.cpp
   npz.cpp
   mano_io.cpp
-  umetrack_io.cpp)
+  umetrack_io.cpp
+  hot3d_io.cpp
+  write_obj.cpp)
 add_library(copvk::io ALIAS copvk_io)
 target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # tinygltf is compiled from its header in mesh_gltf.cpp (TINYGLTF_IMPLEMENTATION), without

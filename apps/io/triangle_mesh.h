@@ -25,4 +25,8 @@ TriangleMesh load_mesh(const std::filesystem::path& path,
 TriangleMesh load_obj(const std::filesystem::path& path, std::vector<std::string>* warnings);
 TriangleMesh load_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings);
 
+// Writes `mesh` as a Wavefront OBJ (vertices with 9 significant digits, 1-based faces),
+// atomically.
+void write_obj(const std::filesystem::path& path, const TriangleMesh& mesh);
+
 }  // namespace copvk::io

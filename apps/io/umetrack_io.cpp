@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/errors.h"
+#include "io/hot3d_io.h"
 
 namespace copvk::io {
 
@@ -104,25 +105,8 @@ std::vector<UmeTrackFrame> load_umetrack_trajectory(const fs::path& path) {
         const auto q = h.at("wrist_xform").at("q_wxyz").get<std::vector<double>>();
         if (t.size() != 3 || q.size() != 4)
           fail_line(path, n, "wrist_xform needs t_xyz[3] and q_wxyz[4]");
-        const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        if (!(norm > 0.5 && norm < 2)) fail_line(path, n, "wrist_xform.q_wxyz is not a rotation");
-        const double w = q[0] / norm, x = q[1] / norm, y = q[2] / norm, z = q[3] / norm;
-        p.T_world_from_wrist = {1 - 2 * (y * y + z * z),
-                                2 * (x * y - w * z),
-                                2 * (x * z + w * y),
-                                t[0],
-                                2 * (x * y + w * z),
-                                1 - 2 * (x * x + z * z),
-                                2 * (y * z - w * x),
-                                t[1],
-                                2 * (x * z - w * y),
-                                2 * (y * z + w * x),
-                                1 - 2 * (x * x + y * y),
-                                t[2],
-                                0,
-                                0,
-                                0,
-                                1};
+        if (!rigid_from_translation_quaternion(t.data(), q.data(), p.T_world_from_wrist))
+          fail_line(path, n, "wrist_xform.q_wxyz is not a rotation");
         p.joint_angles = h.at("joint_angles").get<std::vector<double>>();
         if (p.joint_angles.size() < std::size_t(UmeTrackModel::kAngles))
           fail_line(path, n,

@@ -19,6 +19,19 @@ run() {
   grep -q -- "$needle" "$dir/out" || fail "copvk $* output lacks '$needle': $(cat "$dir/out")"
   if grep -q "validation" "$dir/out"; then fail "validation message from copvk $*"; fi
 }
+# interrupt_after SECONDS ARGS...: Ctrl-C stops long work cleanly with exit code 130, saying so.
+interrupt_after() {
+  local seconds=$1
+  shift
+  "$copvk" "$@" >"$dir/int" 2>&1 &
+  local pid=$!
+  sleep "$seconds"
+  kill -INT "$pid"
+  wait "$pid"
+  local code=$?
+  [ "$code" -eq 130 ] || fail "interrupted copvk $* exited $code, expected 130: $(cat "$dir/int")"
+  grep -q "copvk: interrupted" "$dir/int" || fail "interrupted copvk $* did not say so: $(cat "$dir/int")"
+}
 pose="1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1"
 run 0 "chosen:" devices
 run 0 "wrote" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/s.png"
@@ -67,14 +80,16 @@ run 2 "has no 'v_template' array" mano-topology "$dir/other.npz"
 run 2 "does not exist" validate "$dir/no-bundle"
 mkdir -p "$dir/v2" && echo '{"copvk_hit": 2}' >"$dir/v2/hit.json"
 run 2 "format version 2 is not supported" validate "$dir/v2"
-# Ctrl-C stops long work cleanly with exit code 130.
-"$copvk" bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000 >"$dir/int" 2>&1 &
-pid=$!
-sleep 3
-kill -INT "$pid"
-wait "$pid"
-code=$?
-[ "$code" -eq 130 ] || fail "interrupted bench exited $code, expected 130: $(cat "$dir/int")"
-grep -q "copvk: interrupted" "$dir/int" || fail "interrupted bench did not say so: $(cat "$dir/int")"
+# synth: a generated bundle validates; bad options are clear errors; an interrupted run leaves
+# no partial bundle.
+run 0 "wrote $dir/synth: 30 frames, 5 segments" synth -o "$dir/synth" --frames 30 --noise low --seed 4
+run 0 "ok: synth_mug_seed4: 30 frames" validate "$dir/synth"
+run 2 "exists and is not an empty directory" synth -o "$dir/synth" --frames 30
+run 2 "--noise \"loud\": expected none, low, default or high" synth -o "$dir/s2" --noise loud
+run 2 "--camera \"gopro\": expected epic or hot3d" synth -o "$dir/s2" --camera gopro
+interrupt_after 4 synth -o "$dir/s3" --frames 2000 --camera hot3d
+[ ! -e "$dir/s3" ] || fail "interrupted synth left $dir/s3"
+if ls -a "$dir" | grep -q partial; then fail "interrupted synth left a partial directory"; fi
+interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))

@@ -1,0 +1,388 @@
+#include "synth/generator.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <system_error>
+
+#include "copvk/engine/error.h"
+#include "copvk/optim/mesh_distance.h"
+#include "io/atomic_file.h"
+#include "io/image_io.h"
+#include "io/npy.h"
+#include "io/triangle_mesh.h"
+#include "synth/frame_renderer.h"
+#include "synth/hand_rig.h"
+#include "synth/objects.h"
+#include "synth/story.h"
+#include "synth/timeline_plan.h"
+
+namespace copvk::synth {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+constexpr double kContactDistance = 0.01;   // SPEC.md: in contact within 1 cm of the surface
+constexpr std::size_t kMinHandPixels = 50;  // fewer visible pixels: the estimator finds no hand
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Random streams, one per purpose, so that one part's draws never shift another's.
+enum Stream : std::uint64_t { kTimeline = 1, kStory, kHands, kMasks, kCameras, kInstance, kSide };
+
+json matrix_json(const Pose& p) {
+  json m = json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m.push_back(p.matrix()(r, c));
+  return m;
+}
+
+void append_matrix(std::vector<double>& out, const Pose& p) {
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out.push_back(p.matrix()(r, c));
+}
+
+void append_posed(std::vector<double>& out, const HandMesh& mesh, const Pose& T) {
+  for (std::size_t i = 0; i < mesh.vertices.size(); i += 3) {
+    const Eigen::Vector3d p =
+        T * Eigen::Vector3d(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]);
+    out.insert(out.end(), {p.x(), p.y(), p.z()});
+  }
+}
+
+std::string frame_name(std::size_t t) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu.png", t);
+  return name;
+}
+
+void write_mask(const fs::path& path, int w, int h, const std::vector<std::uint8_t>& mask) {
+  io::write_gray_image(path, w, h, std::vector<float>(mask.begin(), mask.end()));
+}
+
+double metres_per_unit(const std::string& units) {
+  if (units == "m") return 1;
+  if (units == "cm") return 0.01;
+  if (units == "mm") return 0.001;
+  fail_input("synth: --mesh-units \"" + units + "\": expected m, cm or mm");
+}
+
+io::TriangleMesh template_mesh(const SynthOptions& o) {
+  if (!o.object_mesh) return generated_object(o.category);
+  io::TriangleMesh mesh = io::load_mesh(*o.object_mesh);
+  if (mesh.face_count() == 0) fail_input(o.object_mesh->string() + ": the mesh has no triangles");
+  const double scale = metres_per_unit(o.mesh_units);
+  for (float& v : mesh.vertices) v = float(v * scale);
+  return mesh;
+}
+
+std::vector<PlannedSegment> planned_timeline(const SynthOptions& o, Random& random,
+                                             std::string* sampled_from) {
+  if (o.frames < 2 || o.frames > 100000)
+    fail_input("synth: --frames " + std::to_string(o.frames) + ": expected 2 to 100000");
+  if (o.timeline && o.timeline_from)
+    fail_input("synth: give --timeline or --timeline-from, not both");
+  std::vector<PlannedSegment> plan;
+  if (o.timeline_from)
+    plan = sample_timeline(*o.timeline_from, o.frames, random, sampled_from);
+  else if (o.timeline)
+    plan = parse_timeline_spec(*o.timeline, o.frames);
+  else
+    plan = default_timeline(o.frames);
+  return make_consistent(std::move(plan));
+}
+
+// The output directory: written under a temporary name next to it, renamed when complete.
+class StagedDirectory {
+ public:
+  explicit StagedDirectory(fs::path target) : target_(std::move(target)) {
+    std::error_code ec;
+    if (fs::exists(target_, ec) && !(fs::is_directory(target_) && fs::is_empty(target_)))
+      fail_input(target_.string() + ": exists and is not an empty directory; choose a new -o");
+    const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
+    if (!fs::is_directory(parent, ec))
+      fail_input(target_.string() + ": the parent directory " + parent.string() +
+                 " does not exist");
+    std::string staged = ".";
+    staged += target_.filename().string();
+    staged += ".partial-";
+    staged += std::to_string(getpid());
+    staging_ = parent / staged;
+    fs::remove_all(staging_, ec);
+    fs::create_directories(staging_ / "images");
+    fs::create_directories(staging_ / "masks" / "object");
+    fs::create_directories(staging_ / "masks" / "left-hand");
+    fs::create_directories(staging_ / "masks" / "right-hand");
+  }
+  ~StagedDirectory() {
+    std::error_code ec;
+    if (!committed_) fs::remove_all(staging_, ec);
+  }
+  const fs::path& path() const { return staging_; }
+  void commit() {
+    std::error_code ec;
+    if (fs::is_directory(target_, ec)) fs::remove(target_, ec);  // empty, checked above
+    fs::rename(staging_, target_, ec);
+    if (ec)
+      fail_input(target_.string() +
+                 ": cannot move the finished bundle into place: " + ec.message());
+    committed_ = true;
+  }
+
+ private:
+  fs::path target_, staging_;
+  bool committed_ = false;
+};
+
+// Everything written per hand side over the frames.
+struct HandTrackOut {
+  std::vector<double> vertices, T_camera_from_hand, gt_vertices;
+  json contacts = json::array();
+  std::vector<bool> detected;
+};
+
+json hand_topology_json(const HandRig& rig) {
+  const HandMesh mesh = rig.pose(rig.closure_pose({}));
+  json faces = json::array();
+  for (std::size_t i = 0; i < mesh.faces.size(); i += 3)
+    faces.push_back({mesh.faces[i], mesh.faces[i + 1], mesh.faces[i + 2]});
+  return {{"faces", faces},
+          {"contact_regions", mesh.contact_regions},
+          {"fingertip_regions", mesh.fingertip_regions}};
+}
+
+const char* transition_name(Transition t) {
+  switch (t) {
+    case Transition::None:
+      return nullptr;
+    case Transition::PickUp:
+      return "pick-up";
+    case Transition::Release:
+      return "release";
+    case Transition::Nudge:
+      return "nudge";
+    case Transition::Regrasp:
+      return "regrasp";
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
+                             const std::function<void(std::size_t, std::size_t)>& step) {
+  Random root(o.seed);
+  Random timeline_random = root.fork(kTimeline), story_random = root.fork(kStory),
+         hand_random = root.fork(kHands), mask_random = root.fork(kMasks),
+         camera_random = root.fork(kCameras), instance_random = root.fork(kInstance),
+         side_random = root.fork(kSide);
+  const NoiseSettings noise = noise_settings(o.noise);
+  const CameraModel camera = camera_model(o.camera);
+  const io::TriangleMesh templ = template_mesh(o);
+  const bool mismatch = o.instance_mismatch && o.noise != NoiseLevel::None;
+  const io::TriangleMesh instance = mismatch ? instance_of(templ, noise, instance_random) : templ;
+
+  SynthSummary summary;
+  const auto plan = planned_timeline(o, timeline_random, &summary.sampled_from);
+  const HandSide main_side =
+      o.hand ? *o.hand : (side_random.uniform() < 0.5 ? HandSide::Left : HandSide::Right);
+  const std::array<HandRig, 2> rigs = {HandRig(HandSide::Left), HandRig(HandSide::Right)};
+  const Story story = make_story(instance, plan, rigs, main_side, story_random);
+  const std::size_t F = story.frames.size();
+
+  StagedDirectory out(o.output);
+  FrameRenderer renderer(context, camera, instance);
+  const std::vector<double> instance_vertices(instance.vertices.begin(), instance.vertices.end());
+  const MeshDistance surface(instance_vertices, instance.faces);
+  std::array<HandTrackOut, 2> tracks;
+  std::array<CorrelatedNoise, 2> wrist_t = {CorrelatedNoise(3, noise.wrist_m),
+                                            CorrelatedNoise(3, noise.wrist_m)};
+  std::array<CorrelatedNoise, 2> wrist_r = {
+      CorrelatedNoise(3, noise.wrist_deg * std::numbers::pi / 180 / std::sqrt(3.0)),
+      CorrelatedNoise(3, noise.wrist_deg * std::numbers::pi / 180 / std::sqrt(3.0))};
+  std::array<CorrelatedNoise, 2> fingers = {CorrelatedNoise(45, noise.finger_rad),
+                                            CorrelatedNoise(45, noise.finger_rad)};
+  CorrelatedNoise camera_t(3, noise.camera_m, 0.9),
+      camera_r(3, noise.camera_deg * std::numbers::pi / 180, 0.9);
+  std::vector<double> gt_T_world_from_object, gt_T_world_from_camera;
+  json frames = json::array();
+  std::vector<bool> object_visible(F);
+
+  for (std::size_t t = 0; t < F; ++t) {
+    step(t, F);
+    const FrameTruth& truth = story.frames[t];
+    std::array<HandMesh, 2> meshes;
+    std::array<Pose, 2> T_world_from_hand;
+    for (int s = 0; s < 2; ++s) {
+      meshes[s] = rigs[s].pose(truth.hands[s].theta);
+      T_world_from_hand[s] = truth.hands[s].T_world_from_hand;
+    }
+    FrameImages images = renderer.render(truth.T_world_from_camera, truth.T_world_from_object,
+                                         meshes, T_world_from_hand);
+    const std::size_t object_pixels =
+        std::size_t(std::count(images.object_mask.begin(), images.object_mask.end(), 1));
+    object_visible[t] = object_pixels > 0;
+    const Pose T_camera_from_world = truth.T_world_from_camera.inverse();
+    for (int s = 0; s < 2; ++s) {
+      HandTrackOut& track = tracks[s];
+      const std::size_t visible =
+          std::size_t(std::count(images.hand_mask[s].begin(), images.hand_mask[s].end(), 1));
+      const std::vector<double>& dt = wrist_t[s].next(hand_random);
+      const std::vector<double>& dr = wrist_r[s].next(hand_random);
+      const std::vector<double>& dtheta = fingers[s].next(hand_random);
+      const bool missed = hand_random.uniform() < noise.miss_rate;
+      const Pose T_camera_from_hand = T_camera_from_world * T_world_from_hand[s];
+      append_posed(track.gt_vertices, meshes[s], T_camera_from_hand);
+      const bool detected = visible >= kMinHandPixels && !missed;
+      track.detected.push_back(detected);
+      std::vector<double> theta = truth.hands[s].theta;
+      for (std::size_t i = 0; i < theta.size(); ++i) theta[i] += dtheta[i];
+      const Pose estimate = perturbed(T_camera_from_hand, dt.data(), dr.data());
+      append_posed(track.vertices, rigs[s].pose(clamp_to_limits(rigs[s].model(), theta)), estimate);
+      if (detected)
+        append_matrix(track.T_camera_from_hand, estimate);
+      else
+        track.T_camera_from_hand.insert(track.T_camera_from_hand.end(), 16, kNaN);
+      json contact = json::array();
+      const Pose T_object_from_hand = truth.T_world_from_object.inverse() * T_world_from_hand[s];
+      for (std::size_t v = 0; v < meshes[s].vertices.size() / 3; ++v) {
+        const Eigen::Vector3d p(meshes[s].vertices[3 * v], meshes[s].vertices[3 * v + 1],
+                                meshes[s].vertices[3 * v + 2]);
+        if (surface.within(T_object_from_hand * p, kContactDistance)) contact.push_back(v);
+      }
+      track.contacts.push_back(contact);
+      perturb_mask(images.hand_mask[s], camera.width, camera.height, noise.mask_px,
+                   noise.holes_per_frame, mask_random);
+    }
+    perturb_mask(images.object_mask, camera.width, camera.height, noise.mask_px,
+                 noise.holes_per_frame, mask_random);
+    const std::string name = frame_name(t);
+    io::write_rgb_png(out.path() / "images" / name, camera.width, camera.height, images.rgb);
+    write_mask(out.path() / "masks" / "object" / name, camera.width, camera.height,
+               images.object_mask);
+    write_mask(out.path() / "masks" / "left-hand" / name, camera.width, camera.height,
+               images.hand_mask[0]);
+    write_mask(out.path() / "masks" / "right-hand" / name, camera.width, camera.height,
+               images.hand_mask[1]);
+
+    const Pose camera_estimate =
+        perturbed(truth.T_world_from_camera, camera_t.next(camera_random).data(),
+                  camera_r.next(camera_random).data());
+    append_matrix(gt_T_world_from_object, truth.T_world_from_object);
+    append_matrix(gt_T_world_from_camera, truth.T_world_from_camera);
+    frames.push_back({{"frame", t},
+                      {"image", "images/" + name},
+                      {"object_mask", "masks/object/" + name},
+                      {"occluder_masks", {"masks/left-hand/" + name, "masks/right-hand/" + name}},
+                      {"T_world_from_camera", matrix_json(camera_estimate)}});
+  }
+
+  json segments = json::array(), planned = json::array();
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < story.segments.size(); ++i) {
+    const auto& s = story.segments[i];
+    const std::size_t last = first + std::size_t(s.frames) - 1;
+    const json hand = s.hand ? json(*s.hand) : json(nullptr);
+    segments.push_back({{"type", hit::segment_type_name(s.type)},
+                        {"first", first},
+                        {"last", last},
+                        {"hand", hand}});
+    const char* transition = transition_name(s.transition);
+    planned.push_back({{"type", hit::segment_type_name(s.type)},
+                       {"first", first},
+                       {"last", last},
+                       {"hand", hand},
+                       {"transition", transition ? json(transition) : json(nullptr)}});
+    summary.timeline += (i ? ", " : "") + std::string(hit::segment_type_name(s.type)) + " " +
+                        std::to_string(first) + "-" + std::to_string(last);
+    bool fittable = false;
+    for (std::size_t t = first; t <= last; ++t)
+      fittable |= object_visible[t] && (!s.hand || tracks[*s.hand == "left" ? 0 : 1].detected[t]);
+    if (!fittable)
+      fail_input("synth: seed " + std::to_string(o.seed) + ": segment " + std::to_string(i) + " (" +
+                 hit::segment_type_name(s.type) + " " + std::to_string(first) + "-" +
+                 std::to_string(last) +
+                 ") has no frame with the object and its hand in view; try another seed");
+    first = last;
+  }
+
+  const fs::path dir = out.path();
+  io::write_obj(dir / "object.obj", templ);
+  if (mismatch) io::write_obj(dir / "instance.obj", instance);
+  json hands = json::object(), gt_hands = json::object();
+  for (int s = 0; s < 2; ++s) {
+    const std::string side = s == 0 ? "left" : "right";
+    const std::size_t V = rigs[s].model().vertex_count();
+    io::write_npy(dir / (side + "_vertices.npy"), {F, V, 3}, tracks[s].vertices);
+    io::write_npy(dir / (side + "_T.npy"), {F, 4, 4}, tracks[s].T_camera_from_hand,
+                  io::NpyType::Float64);
+    io::write_npy(dir / ("gt_" + side + "_vertices.npy"), {F, V, 3}, tracks[s].gt_vertices);
+    io::write_text_file_atomic(
+        dir / ("gt_" + side + "_contacts.json"),
+        json{{"threshold_m", kContactDistance}, {"frames", tracks[s].contacts}}.dump() + "\n");
+    const std::string topology = side + "_topology.json";
+    io::write_text_file_atomic(dir / topology, hand_topology_json(rigs[s]).dump() + "\n");
+    hands[side] = {{"topology", topology},
+                   {"vertices", side + "_vertices.npy"},
+                   {"T_camera_from_hand", side + "_T.npy"}};
+    gt_hands[side] = {{"vertices", "gt_" + side + "_vertices.npy"},
+                      {"contacts", "gt_" + side + "_contacts.json"}};
+  }
+  io::write_npy(dir / "gt_T_world_from_object.npy", {F, 4, 4}, gt_T_world_from_object,
+                io::NpyType::Float64);
+  io::write_npy(dir / "gt_T_world_from_camera.npy", {F, 4, 4}, gt_T_world_from_camera,
+                io::NpyType::Float64);
+
+  json ground_truth = {{"T_world_from_object", "gt_T_world_from_object.npy"},
+                       {"T_world_from_camera", "gt_T_world_from_camera.npy"},
+                       {"hands", gt_hands}};
+  if (mismatch) ground_truth["object_mesh"] = "instance.obj";
+  const std::string& category = o.category;
+  json doc = {{"copvk_hit", 1},
+              {"name", "synth_" + category + "_seed" + std::to_string(o.seed)},
+              {"object", {{"mesh", "object.obj"}, {"category", category}, {"mesh_units", "m"}}},
+              {"camera",
+               {{"width", camera.width},
+                {"height", camera.height},
+                {"fx", camera.fx},
+                {"fy", camera.fy},
+                {"cx", camera.cx},
+                {"cy", camera.cy}}},
+              {"hands", hands},
+              {"frames", frames},
+              {"segments", segments},
+              {"ground_truth", ground_truth}};
+  io::write_text_file_atomic(dir / "hit.json", doc.dump(1) + "\n");
+  const NoiseSettings& n = noise;
+  json settings = {{"copvk_synth", 1},
+                   {"seed", o.seed},
+                   {"category", category},
+                   {"object", o.object_mesh ? json(o.object_mesh->string()) : json("generated")},
+                   {"camera", o.camera},
+                   {"main_hand", side_name(main_side)},
+                   {"noise", noise_level_name(o.noise)},
+                   {"noise_settings",
+                    {{"wrist_m", n.wrist_m},
+                     {"wrist_deg", n.wrist_deg},
+                     {"finger_rad", n.finger_rad},
+                     {"miss_rate", n.miss_rate},
+                     {"mask_px", n.mask_px},
+                     {"holes_per_frame", n.holes_per_frame},
+                     {"camera_m", n.camera_m},
+                     {"camera_deg", n.camera_deg}}},
+                   {"instance_mismatch", mismatch},
+                   {"sampled_from", summary.sampled_from},
+                   {"timeline", planned}};
+  io::write_text_file_atomic(dir / "synth.json", settings.dump(1) + "\n");
+  out.commit();
+  summary.frames = F;
+  summary.segments = story.segments.size();
+  return summary;
+}
+
+}  // namespace copvk::synth
