@@ -34,7 +34,9 @@ add_executable(copvk_tests
   test_copvk_hand.cpp
   test_depth_raster.cpp
   test_mesh_distance.cpp
-  test_synth.cpp)
+  test_synth.cpp
+  test_contact_metrics.cpp
+  test_grasps.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)

@@ -22,13 +22,16 @@ namespace {
 namespace fs = std::filesystem;
 using copvk::hit::SegmentType;
 
+// Half the EPIC resolution unless a test needs the full one: the suite also runs under
+// sanitizers, where pixels are slow.
 copvk::synth::SynthOptions options(const fs::path& out, int frames, copvk::synth::NoiseLevel noise,
-                                   std::uint64_t seed = 3) {
+                                   std::uint64_t seed = 3, double scale = 0.5) {
   copvk::synth::SynthOptions o;
   o.output = out;
   o.frames = frames;
   o.noise = noise;
   o.seed = seed;
+  o.image_scale = scale;
   return o;
 }
 
@@ -87,7 +90,7 @@ TEST_CASE("synth: a noise-free bundle validates and its ground truth re-renders 
           "[synth]") {
   copvk::test::TempDir tmp;
   const fs::path dir = tmp / "hit";
-  generate(options(dir, 60, copvk::synth::NoiseLevel::None));
+  generate(options(dir, 60, copvk::synth::NoiseLevel::None, 3, 1.0));
   const copvk::hit::Bundle b = copvk::hit::load_bundle(dir);
   CHECK(b.warnings.empty());
   REQUIRE(b.frames.size() == 60);
@@ -228,7 +231,7 @@ TEST_CASE("synth: noise moves the estimated hands and masks, not the ground trut
 TEST_CASE("synth: a mismatched instance is the ground truth mesh, the template the input",
           "[synth]") {
   copvk::test::TempDir tmp;
-  auto o = options(tmp / "hit", 20, copvk::synth::NoiseLevel::High, 2);
+  auto o = options(tmp / "hit", 30, copvk::synth::NoiseLevel::High, 2);
   o.instance_mismatch = true;
   o.category = "bottle";
   generate(o);
@@ -245,10 +248,10 @@ TEST_CASE("synth: bad options and an occupied output are clear errors", "[synth]
   copvk::test::TempDir tmp;
   const std::string occupied = copvk::test::error_message([&] {
     tmp.write("full/file.txt", "x");
-    generate(options(tmp / "full", 20, copvk::synth::NoiseLevel::None));
+    generate(options(tmp / "full", 30, copvk::synth::NoiseLevel::None));
   });
   REQUIRE_THAT(occupied, Catch::Contains("exists and is not an empty directory"));
-  auto o = options(tmp / "x", 20, copvk::synth::NoiseLevel::None);
+  auto o = options(tmp / "x", 30, copvk::synth::NoiseLevel::None);
   o.category = "teapot";
   REQUIRE_THAT(copvk::test::error_message([&] { generate(o); }),
                Catch::Contains("no generated object for category \"teapot\""));

@@ -19,7 +19,8 @@ add_executable(copvk
   cmd_validate.cpp
   cmd_timelines.cpp
   cmd_synth.cpp
-  cmd_umetrack_overlay.cpp)
+  cmd_umetrack_overlay.cpp
+  cmd_grasps.cpp)
 target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj")

@@ -37,6 +37,8 @@ void add_synth_command(CLI::App& app) {
                 "Ground-truth object differs from the template given to the solver");
   cmd->add_option("--frames", a->options.frames, "Frames of the timeline");
   cmd->add_option("--camera", a->options.camera, "epic (854x480) or hot3d (1408x1408)");
+  cmd->add_option("--scale", a->options.image_scale,
+                  "Render at this fraction of the camera's resolution (quick experiments)");
   cmd->add_option("--hand", a->hand, "left or right: the hand of grasps the timeline leaves open");
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
   cmd->callback([a] {

@@ -11,4 +11,5 @@ void add_timelines_command(CLI::App& app);
 void add_mano_topology_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_umetrack_overlay_command(CLI::App& app);
+void add_grasps_command(CLI::App& app);
 }  // namespace copvk::cli

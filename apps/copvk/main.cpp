@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   copvk::cli::add_mano_topology_command(app);
   copvk::cli::add_synth_command(app);
   copvk::cli::add_umetrack_overlay_command(app);
+  copvk::cli::add_grasps_command(app);
   copvk::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);

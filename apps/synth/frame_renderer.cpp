@@ -1,5 +1,6 @@
 #include "synth/frame_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "copvk/engine/error.h"
@@ -28,6 +29,16 @@ CameraModel camera_model(const std::string& kind) {
   if (kind == "epic") return {854, 480, 460, 460, 426.5, 239.5};
   if (kind == "hot3d") return {1408, 1408, 610, 610, 703.5, 703.5};
   fail_input("synth: --camera \"" + kind + "\": expected epic or hot3d");
+}
+
+CameraModel scaled(const CameraModel& c, double scale) {
+  if (!(scale > 0 && scale <= 1))
+    fail_input("synth: --scale " + std::to_string(scale) + ": expected a fraction in (0, 1]");
+  const int w = std::max(1, int(std::lround(c.width * scale)));
+  const int h = std::max(1, int(std::lround(c.height * scale)));
+  const double sx = double(w) / c.width, sy = double(h) / c.height;
+  // Pixel edges scale; OpenCV's centres sit half a pixel inside them.
+  return {w, h, c.fx * sx, c.fy * sy, (c.cx + 0.5) * sx - 0.5, (c.cy + 0.5) * sy - 0.5};
 }
 
 FrameRenderer::FrameRenderer(const Context& context, const CameraModel& camera,

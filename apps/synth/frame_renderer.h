@@ -21,6 +21,8 @@ struct CameraModel {
 };
 // "epic" (854 x 480, like EPIC-KITCHENS) or "hot3d" (1408 x 1408, like HOT3D's Aria frames).
 CameraModel camera_model(const std::string& kind);
+// The same camera seeing the same picture at `scale` times the resolution (0 < scale <= 1).
+CameraModel scaled(const CameraModel& camera, double scale);
 
 struct FrameImages {
   std::vector<std::uint8_t> object_mask;               // H x W, 0/1: visible object pixels

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "copvk/engine/error.h"
+#include "copvk/optim/contact_metrics.h"
 #include "copvk/optim/mesh_distance.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
@@ -28,8 +29,8 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-constexpr double kContactDistance = 0.01;   // SPEC.md: in contact within 1 cm of the surface
-constexpr std::size_t kMinHandPixels = 50;  // fewer visible pixels: the estimator finds no hand
+// Fewer visible hand pixels than this at full resolution: the estimator finds no hand.
+constexpr double kMinHandPixels = 50;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Random streams, one per purpose, so that one part's draws never shift another's.
@@ -141,10 +142,27 @@ class StagedDirectory {
 
 // Everything written per hand side over the frames.
 struct HandTrackOut {
-  std::vector<double> vertices, T_camera_from_hand, gt_vertices;
+  std::vector<double> vertices, gt_vertices;
+  std::vector<Pose> estimates;  // T_camera_from_hand as estimated
   json contacts = json::array();
+  std::vector<std::size_t> visible_pixels;
   std::vector<bool> detected;
 };
+
+// A hand segment needs a frame where its hand is detected and the object seen. Where noise or
+// a small hand took them all, the frame showing most of the hand counts as detected after all.
+void ensure_detection(HandTrackOut& track, const std::vector<bool>& object_visible,
+                      std::size_t first, std::size_t last) {
+  std::optional<std::size_t> best;
+  for (std::size_t t = first; t <= last; ++t) {
+    if (!object_visible[t]) continue;
+    if (track.detected[t]) return;
+    if (track.visible_pixels[t] > 0 &&
+        (!best || track.visible_pixels[t] > track.visible_pixels[*best]))
+      best = t;
+  }
+  if (best) track.detected[*best] = true;
+}
 
 json hand_topology_json(const HandRig& rig) {
   const HandMesh mesh = rig.pose(rig.closure_pose({}));
@@ -182,7 +200,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
          camera_random = root.fork(kCameras), instance_random = root.fork(kInstance),
          side_random = root.fork(kSide);
   const NoiseSettings noise = noise_settings(o.noise);
-  const CameraModel camera = camera_model(o.camera);
+  const CameraModel camera = scaled(camera_model(o.camera), o.image_scale);
   const io::TriangleMesh templ = template_mesh(o);
   const bool mismatch = o.instance_mismatch && o.noise != NoiseLevel::None;
   const io::TriangleMesh instance = mismatch ? instance_of(templ, noise, instance_random) : templ;
@@ -196,6 +214,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   const std::size_t F = story.frames.size();
 
   StagedDirectory out(o.output);
+  const double min_hand_pixels = kMinHandPixels * o.image_scale * o.image_scale;
   FrameRenderer renderer(context, camera, instance);
   const std::vector<double> instance_vertices(instance.vertices.begin(), instance.vertices.end());
   const MeshDistance surface(instance_vertices, instance.faces);
@@ -238,24 +257,17 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
       const bool missed = hand_random.uniform() < noise.miss_rate;
       const Pose T_camera_from_hand = T_camera_from_world * T_world_from_hand[s];
       append_posed(track.gt_vertices, meshes[s], T_camera_from_hand);
-      const bool detected = visible >= kMinHandPixels && !missed;
-      track.detected.push_back(detected);
+      track.visible_pixels.push_back(visible);
+      track.detected.push_back(double(visible) >= min_hand_pixels && !missed);
       std::vector<double> theta = truth.hands[s].theta;
       for (std::size_t i = 0; i < theta.size(); ++i) theta[i] += dtheta[i];
       const Pose estimate = perturbed(T_camera_from_hand, dt.data(), dr.data());
       append_posed(track.vertices, rigs[s].pose(clamp_to_limits(rigs[s].model(), theta)), estimate);
-      if (detected)
-        append_matrix(track.T_camera_from_hand, estimate);
-      else
-        track.T_camera_from_hand.insert(track.T_camera_from_hand.end(), 16, kNaN);
-      json contact = json::array();
+      track.estimates.push_back(estimate);
       const Pose T_object_from_hand = truth.T_world_from_object.inverse() * T_world_from_hand[s];
-      for (std::size_t v = 0; v < meshes[s].vertices.size() / 3; ++v) {
-        const Eigen::Vector3d p(meshes[s].vertices[3 * v], meshes[s].vertices[3 * v + 1],
-                                meshes[s].vertices[3 * v + 2]);
-        if (surface.within(T_object_from_hand * p, kContactDistance)) contact.push_back(v);
-      }
-      track.contacts.push_back(contact);
+      std::vector<double> in_object;
+      append_posed(in_object, meshes[s], T_object_from_hand);
+      track.contacts.push_back(contact_set(surface, in_object));
       perturb_mask(images.hand_mask[s], camera.width, camera.height, noise.mask_px,
                    noise.holes_per_frame, mask_random);
     }
@@ -300,6 +312,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
                        {"transition", transition ? json(transition) : json(nullptr)}});
     summary.timeline += (i ? ", " : "") + std::string(hit::segment_type_name(s.type)) + " " +
                         std::to_string(first) + "-" + std::to_string(last);
+    if (s.hand) ensure_detection(tracks[*s.hand == "left" ? 0 : 1], object_visible, first, last);
     bool fittable = false;
     for (std::size_t t = first; t <= last; ++t)
       fittable |= object_visible[t] && (!s.hand || tracks[*s.hand == "left" ? 0 : 1].detected[t]);
@@ -319,8 +332,14 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
     const std::string side = s == 0 ? "left" : "right";
     const std::size_t V = rigs[s].model().vertex_count();
     io::write_npy(dir / (side + "_vertices.npy"), {F, V, 3}, tracks[s].vertices);
-    io::write_npy(dir / (side + "_T.npy"), {F, 4, 4}, tracks[s].T_camera_from_hand,
-                  io::NpyType::Float64);
+    std::vector<double> T_camera_from_hand;
+    for (std::size_t t = 0; t < F; ++t) {
+      if (tracks[s].detected[t])
+        append_matrix(T_camera_from_hand, tracks[s].estimates[t]);
+      else
+        T_camera_from_hand.insert(T_camera_from_hand.end(), 16, kNaN);
+    }
+    io::write_npy(dir / (side + "_T.npy"), {F, 4, 4}, T_camera_from_hand, io::NpyType::Float64);
     io::write_npy(dir / ("gt_" + side + "_vertices.npy"), {F, V, 3}, tracks[s].gt_vertices);
     io::write_text_file_atomic(
         dir / ("gt_" + side + "_contacts.json"),

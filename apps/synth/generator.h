@@ -25,6 +25,7 @@ struct SynthOptions {
   bool instance_mismatch = false;
   int frames = 150;
   std::string camera = "epic";
+  double image_scale = 1;        // render at this fraction of the camera's resolution, (0, 1]
   std::optional<HandSide> hand;  // the hand of grasps a timeline does not assign
 };
 

@@ -76,7 +76,7 @@ class Director {
     const Vector3d right = (-to_camera_).cross(kUp);
     for (HandSide s : {HandSide::Left, HandSide::Right}) {
       const Vector3d at =
-          to_camera_ * 0.25 + right * (s == HandSide::Right ? 0.15 : -0.15) + Vector3d(0, 0, 0.03);
+          to_camera_ * 0.33 + right * (s == HandSide::Right ? 0.18 : -0.18) + Vector3d(0, 0, 0.03);
       Pose idle = Pose::Identity();
       idle.linear() = hand_axes(s, kUp, s == HandSide::Right ? Vector3d(-right) : right);
       idle.translation() = at;
@@ -93,7 +93,8 @@ class Director {
     if (!segments.empty() && segments.front().type == SegmentType::Stable)
       start_held(*segments.front().hand);
     for (std::size_t i = 0; i < segments.size(); ++i) {
-      const std::function<void(double)> motion = plan(segments[i]);
+      const std::function<void(double)> motion =
+          plan(segments[i], i + 1 < segments.size() ? &segments[i + 1] : nullptr);
       const int n = segments[i].frames;
       for (int k = (i == 0 ? 0 : 1); k < n; ++k) {
         motion(double(k) / (n - 1));
@@ -280,9 +281,11 @@ class Director {
     world_.object = lifted * grip.T_hand_from_object;
   }
 
-  std::function<void(double)> plan(const PlannedSegment& seg) {
+  // `next`: the segment after `seg`, or null.
+  std::function<void(double)> plan(const PlannedSegment& seg, const PlannedSegment* next) {
     if (seg.type == SegmentType::Static) return plan_static();
-    if (seg.type == SegmentType::Stable) return plan_stable();
+    if (seg.type == SegmentType::Stable)
+      return plan_stable(next && next->transition == Transition::Release);
     switch (seg.transition) {
       case Transition::PickUp:
         return plan_pick_up(side_of(seg.hand), 0.03);
@@ -327,15 +330,19 @@ class Director {
     };
   }
 
-  std::function<void(double)> plan_stable() {
+  // The object travels with the hand; with `set_down` (a release follows) the hand puts it
+  // down upright at its new place by the end, so that the release only opens the hand.
+  std::function<void(double)> plan_stable(bool set_down) {
     const int s = *holder_;
     const HandRig& rig = rigs_[s];
     const Pose W0 = world_.hands[s].T_world_from_hand;
     const Vector3d c0 = world_.object.translation();
-    // Toward a point 8-16 cm above the table within 12 cm of where the object first rested,
-    // so that consecutive stable segments keep the object near the action.
-    const double heading = random_.uniform(0, 2 * std::numbers::pi),
-                 reach = random_.uniform(0, 0.12);
+    // Toward a point 8-16 cm above the table, 3-10 cm from where the object first rested on the
+    // side away from the camera (clear of the idle hands), so that consecutive stable segments
+    // keep the object near the action.
+    const double heading =
+                     std::atan2(-to_camera_.y(), -to_camera_.x()) + random_.uniform(-90, 90) * kDeg,
+                 reach = random_.uniform(0.03, 0.1);
     const Vector3d target(reach * std::cos(heading), reach * std::sin(heading),
                           -z_min_ + random_.uniform(0.08, 0.16));
     const Vector3d rise(0, 0, target.z() - c0.z()),
@@ -348,16 +355,25 @@ class Director {
       offset[f] = random_.uniform(0, 6.28);
     }
     const Grip grip = grip_;
+    // Lift, travel and a pour-like tilt and back, all done by u = 0.7.
+    const auto carry = [=](double u) {
+      const Vector3d d = rise * ease(phase(u, 0, 0.3)) + travel * ease(phase(u, 0.15, 0.6));
+      const double a = tilt * std::sin(std::numbers::pi * phase(u, 0.2, 0.65));
+      return Pose(rotation_about(c0 + d, tilt_axis, a) * translation(d) * W0);
+    };
+    const Pose O_carried = carry(0.7) * grip.T_hand_from_object;
+    const Pose rest = rest_pose(O_carried.translation(),
+                                std::atan2(O_carried.linear()(1, 0), O_carried.linear()(0, 0)));
+    const Pose W_rest = rest * grip.T_hand_from_object.inverse();
     return [=, this, &rig](double u) {
       idle_all(u);
-      const Vector3d d = rise * ease(phase(u, 0, 0.35)) + travel * ease(phase(u, 0.2, 0.9));
-      const double a = tilt * std::sin(std::numbers::pi * phase(u, 0.3, 0.9));
-      const Pose W = rotation_about(c0 + d, tilt_axis, a) * translation(d) * W0;
-      // The fingers keep moving a little; the object follows the fingertips.
+      const Pose W =
+          set_down && u > 0.7 ? blend(carry(0.7), W_rest, ease(phase(u, 0.7, 1))) : carry(u);
+      // The fingers keep moving a little while carrying; the object follows the fingertips.
       Closure c = grip.closure;
       for (int f = 0; f < kFingers; ++f)
         if (c[f] < 1)
-          c[f] = std::clamp(c[f] + 0.05 * std::sin(std::numbers::pi * u) *
+          c[f] = std::clamp(c[f] + 0.05 * std::sin(std::numbers::pi * phase(u, 0, 0.7)) *
                                        std::sin(2 * std::numbers::pi * rate[f] * u + offset[f]),
                             0.0, 0.999);
       const std::vector<double> theta = rig.closure_pose(c);
@@ -368,17 +384,26 @@ class Director {
     };
   }
 
+  // Sets the object down (unless it already rests upright on the table, put there by the stable
+  // grasp before) `near`-`far` to a side at a new yaw, opens the fingers one by one, backs off
+  // and returns to idle.
   std::function<void(double)> plan_release(double near, double far) {
     const int s = *holder_;
     active_ = s;
     const HandRig& rig = rigs_[s];
     const Pose O0 = world_.object;
     const Pose T_object_from_hand = grip_.T_hand_from_object.inverse();
+    const bool resting = std::abs(O0.translation().z() + z_min_) < 1e-3 &&
+                         O0.linear().col(2).dot(kUp) > std::cos(1 * kDeg);
     const Vector3d right = (-to_camera_).cross(kUp);
     const Vector3d place = right * random_.uniform(near, far) * (random_.uniform() < 0.5 ? -1 : 1) +
                            to_camera_ * random_.uniform(-0.03, 0.05);
-    const Pose rest = rest_pose(
-        place, std::atan2(O0.linear()(1, 0), O0.linear()(0, 0)) + random_.uniform(-60, 60) * kDeg);
+    const Pose rest = resting ? O0
+                              : rest_pose(place, std::atan2(O0.linear()(1, 0), O0.linear()(0, 0)) +
+                                                     random_.uniform(-60, 60) * kDeg);
+    const double put_down = resting ? 0 : 0.4;  // end of the carry to the table
+    // The fingers open one by one while the palm draws back, so the contacts change at once.
+    const double open = put_down, backed_off = open + 0.45, open_span = 0.1;
     const Closure closure = grip_.closure;
     const Pose W_rest = rest * T_object_from_hand;
     const Pose backed = translation(W_rest.linear().col(2) * kPreGrasp) * W_rest;
@@ -386,15 +411,16 @@ class Director {
     holder_.reset();
     return [=, this, &rig](double u) {
       idle_all(u);
-      const double m = ease(phase(u, 0, 0.55));
-      Pose O = blend(O0, rest, m);
-      O.translation().z() += 0.04 * std::sin(std::numbers::pi * m) * (1 - m);
+      const double m = ease(phase(u, 0, put_down));
+      Pose O = resting ? rest : blend(O0, rest, m);
+      if (!resting) O.translation().z() += 0.04 * std::sin(std::numbers::pi * m) * (1 - m);
       Pose W = O * T_object_from_hand;
-      if (u > 0.8)
-        W = u < 0.88 ? blend(W_rest, backed, ease(phase(u, 0.8, 0.88)))
-                     : blend(backed, idle, ease(phase(u, 0.88, 1)));
-      const Closure c = scaled(
-          closure, [u](int f) { return 1 - ease(phase(u, 0.55 + 0.03 * f, 0.72 + 0.03 * f)); });
+      if (u > open)
+        W = u < backed_off ? blend(W_rest, backed, ease(phase(u, open, backed_off)))
+                           : blend(backed, idle, ease(phase(u, backed_off, 1)));
+      const Closure c = scaled(closure, [=](int f) {
+        return 1 - ease(phase(u, open + 0.03 * f, open + open_span + 0.03 * f));
+      });
       world_.hands[s] = {W, rig.closure_pose(c)};
       world_.object = O;
       if (u >= 1) active_.reset();

@@ -22,21 +22,29 @@ std::optional<SegmentType> type_named(const std::string& name) {
   return std::nullopt;
 }
 
-// Splits `total_frames` over segments in proportion to `weights`, each >= kMinFrames, so that
-// the timeline (boundaries shared) has exactly `total_frames` frames.
+// A segment's least length when the generator chooses it: a hand needs frames to reach, grip
+// or let go (and to be seen doing it); a static segment only its boundary frames.
+int least_frames(SegmentType type) { return type == SegmentType::Static ? kMinFrames : 8; }
+
+// Splits `total_frames` over segments in proportion to `weights` above each one's least length,
+// so that the timeline (boundaries shared) has exactly `total_frames` frames.
 void distribute(std::vector<PlannedSegment>& segments, const std::vector<double>& weights,
                 int total_frames) {
   const int n = static_cast<int>(segments.size());
   const int sum_lengths = total_frames + n - 1;
-  if (sum_lengths < kMinFrames * n)
-    fail_input("synth: --frames " + std::to_string(total_frames) + " is too few for " +
-               std::to_string(n) + " segments (each needs 2 frames, boundaries shared)");
+  int least = 0;
+  for (const auto& s : segments) least += least_frames(s.type);
+  if (sum_lengths < least)
+    fail_input("synth: --frames " + std::to_string(total_frames) + " is too few for these " +
+               std::to_string(n) + " segments: they need " + std::to_string(least - n + 1) +
+               " (2 per static, 8 per hand segment, boundaries shared)");
   double weight_sum = 0;
   for (double w : weights) weight_sum += w;
+  const int spare = sum_lengths - least;
   int assigned = 0;
   for (int i = 0; i < n; ++i) {
-    const int spare = sum_lengths - kMinFrames * n;
-    segments[i].frames = kMinFrames + static_cast<int>(std::floor(spare * weights[i] / weight_sum));
+    segments[i].frames = least_frames(segments[i].type) +
+                         static_cast<int>(std::floor(spare * weights[i] / weight_sum));
     assigned += segments[i].frames;
   }
   for (int i = 0; assigned < sum_lengths; i = (i + 1) % n, ++assigned) ++segments[i].frames;

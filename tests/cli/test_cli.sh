@@ -82,11 +82,12 @@ mkdir -p "$dir/v2" && echo '{"copvk_hit": 2}' >"$dir/v2/hit.json"
 run 2 "format version 2 is not supported" validate "$dir/v2"
 # synth: a generated bundle validates; bad options are clear errors; an interrupted run leaves
 # no partial bundle.
-run 0 "wrote $dir/synth: 30 frames, 5 segments" synth -o "$dir/synth" --frames 30 --noise low --seed 4
+run 0 "wrote $dir/synth: 30 frames, 5 segments" synth -o "$dir/synth" --frames 30 --noise low --seed 4 --scale 0.5
 run 0 "ok: synth_mug_seed4: 30 frames" validate "$dir/synth"
 run 2 "exists and is not an empty directory" synth -o "$dir/synth" --frames 30
 run 2 "--noise \"loud\": expected none, low, default or high" synth -o "$dir/s2" --noise loud
 run 2 "--camera \"gopro\": expected epic or hot3d" synth -o "$dir/s2" --camera gopro
+run 2 "--scale 2.000000: expected a fraction in (0, 1]" synth -o "$dir/s2" --scale 2
 interrupt_after 4 synth -o "$dir/s3" --frames 2000 --camera hot3d
 [ ! -e "$dir/s3" ] || fail "interrupted synth left $dir/s3"
 if ls -a "$dir" | grep -q partial; then fail "interrupted synth left a partial directory"; fi

@@ -27,7 +27,7 @@ for side in left right; do
 done
 "$copvk" umetrack-overlay "$quest" -o "$dir/o.png" --frame 999 >"$dir/out" 2>&1
 [ $? -eq 2 ] && grep -q "the trajectory has 15 frames" "$dir/out" || fail "bad --frame not refused: $(cat "$dir/out")"
-"$copvk" synth -o "$dir/sampled" --frames 60 --timeline-from "$data/timelines/hot3d_hit.json" --seed 2 >"$dir/out" 2>&1 ||
+"$copvk" synth -o "$dir/sampled" --frames 40 --scale 0.5 --timeline-from "$data/timelines/hot3d_hit.json" --seed 2 >"$dir/out" 2>&1 ||
   fail "synth --timeline-from failed: $(cat "$dir/out")"
 grep -q "timeline shaped like" "$dir/out" || fail "synth did not name the sampled timeline: $(cat "$dir/out")"
 "$copvk" validate "$dir/sampled" >"$dir/out" 2>&1 || fail "sampled bundle does not validate: $(cat "$dir/out")"

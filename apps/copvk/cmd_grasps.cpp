@@ -1,0 +1,59 @@
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "copvk/engine/error.h"
+#include "hit/bundle.h"
+#include "hit/grasp_timeline.h"
+#include "io/atomic_file.h"
+
+namespace copvk::cli {
+namespace {
+
+std::string describe(const hit::Segment& s) {
+  std::string out = hit::segment_type_name(s.type);
+  if (s.hand) out += "(" + *s.hand + ")";
+  out += " " + std::to_string(s.first) + "-" + std::to_string(s.last);
+  return out;
+}
+
+}  // namespace
+
+void add_grasps_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "grasps",
+      "Find stable grasps in a bundle's 3D ground truth (paper eq. 1) and the timeline they give");
+  auto dir = std::make_shared<std::string>();
+  auto json_out = std::make_shared<std::string>();
+  auto tau = std::make_shared<double>(0.5);
+  cmd->add_option("HIT_DIR", *dir, "Bundle with ground-truth hands and object poses")->required();
+  cmd->add_option("--tau", *tau, "Contact-set IoU every pair of a stable grasp's frames exceeds")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--json", *json_out, "Write {\"segments\": [...]} in the bundle's format");
+  cmd->callback([dir, json_out, tau] {
+    const hit::Bundle b = hit::load_bundle(*dir);
+    const auto contacts = hit::ground_truth_contacts(b);
+    for (const auto& [side, sets] : contacts) {
+      std::size_t touching = 0;
+      for (const auto& s : sets) touching += !s.empty();
+      std::cout << side << " hand: in contact in " << touching << " of " << sets.size()
+                << " frames\n";
+    }
+    const auto segments = hit::grasp_timeline(b, contacts, *tau);
+    std::cout << "found (tau " << *tau << "):";
+    for (const auto& s : segments) std::cout << " " << describe(s);
+    std::cout << "\nbundle's:  ";
+    for (const auto& s : b.segments) std::cout << " " << describe(s);
+    std::cout << "\n";
+    if (json_out->empty()) return;
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& s : segments)
+      out.push_back({{"type", hit::segment_type_name(s.type)},
+                     {"first", s.first},
+                     {"last", s.last},
+                     {"hand", s.hand ? nlohmann::json(*s.hand) : nlohmann::json(nullptr)}});
+    io::write_text_file_atomic(*json_out, nlohmann::json{{"segments", out}}.dump(1) + "\n");
+  });
+}
+
+}  // namespace copvk::cli
