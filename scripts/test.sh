@@ -3,7 +3,9 @@
 # the Khronos validation layer). Tests reading ../shared/data carry the ctest label "data".
 # Then builds the tests again with AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-sanitize/) and runs them there: leak checks on the tests that touch no Vulkan driver
-# (the loader and drivers leak at unload, outside copvk), every other check on all of them.
+# (the loader and drivers leak at unload, outside copvk), every other check on all of them. The
+# command-line scripts (cli, cli_data) run once, in the Release build, to keep the suite within
+# CI's 20 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,9 +14,9 @@ bash scripts/build.sh
 
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCOPVK_SANITIZE=ON
-cmake --build build-sanitize -j "$(nproc)" --target copvk_tests copvk
+cmake --build build-sanitize -j "$(nproc)" --target copvk_tests
 export UBSAN_OPTIONS=print_stacktrace=1
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 \
-  ctest --output-on-failure -j "$(nproc)" -E "^(spirv_val|find_package)$")
+  ctest --output-on-failure -j "$(nproc)" -E "^(spirv_val|find_package|cli|cli_data)$")
 ASAN_OPTIONS=detect_leaks=1 COPVK_VALIDATION=1 \
   build-sanitize/tests/copvk_tests "[io],[hit],[results]"

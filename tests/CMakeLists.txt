@@ -47,13 +47,17 @@ target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::o
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).
 set(test_environment "COPVK_VALIDATION=1")
+# --warn NoTests: a test whose name ctest mangles (a ';' splits it) matches nothing and must fail,
+# not pass having run nothing.
 catch_discover_tests(copvk_tests
   TEST_SPEC "~[data]~[.mano]"  # [.mano] needs the user's own MANO model
+  EXTRA_ARGS --warn NoTests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES ENVIRONMENT "${test_environment}" LABELS engine)
 catch_discover_tests(copvk_tests
   TEST_SPEC "[data]"
   TEST_PREFIX "data: "
+  EXTRA_ARGS --warn NoTests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES ENVIRONMENT "${test_environment}" LABELS data SKIP_RETURN_CODE 77)
 

@@ -106,7 +106,7 @@ TEST_CASE("depth raster: the nearer of two overlapping squares wins, exactly on 
     }
 }
 
-TEST_CASE("depth raster: triangles behind the near plane are skipped; bad input is refused",
+TEST_CASE("depth raster: triangles behind the near plane are skipped, bad input is refused",
           "[raster]") {
   copvk::DepthRasterizer raster(copvk::test::context(), 16, 16, 0.05f);
   std::vector<float> v = {-1, -1, 0.04f, 1, -1, 1, 0, 1, 1};

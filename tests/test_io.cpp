@@ -380,7 +380,7 @@ TEST_CASE("glTF: without scenes every mesh is loaded untransformed", "[io]") {
   CHECK(vertex(mesh, 2) == std::vector<float>{1, 1, 0});
 }
 
-TEST_CASE("glTF: images are never loaded; missing ones are warnings", "[io]") {
+TEST_CASE("glTF: images are never loaded, missing ones are warnings", "[io]") {
   GltfBuilder b = transformed_square();
   b.doc["images"] = {{{"uri", "missing%20texture.png"}},
                      {{"uri", "present.png"}},

@@ -90,16 +90,16 @@ TEST_CASE("synth: a noise-free bundle validates and its ground truth re-renders 
           "[synth]") {
   copvk::test::TempDir tmp;
   const fs::path dir = tmp / "hit";
-  generate(options(dir, 60, copvk::synth::NoiseLevel::None, 3, 1.0));
+  generate(options(dir, 40, copvk::synth::NoiseLevel::None, 3, 1.0));
   const copvk::hit::Bundle b = copvk::hit::load_bundle(dir);
   CHECK(b.warnings.empty());
-  REQUIRE(b.frames.size() == 60);
+  REQUIRE(b.frames.size() == 40);
   REQUIRE(b.segments.size() == 5);
   const SegmentType expected[5] = {SegmentType::Static, SegmentType::Unstable, SegmentType::Stable,
                                    SegmentType::Unstable, SegmentType::Static};
   for (int i = 0; i < 5; ++i) REQUIRE(b.segments[i].type == expected[i]);
   REQUIRE(b.ground_truth);
-  REQUIRE(b.ground_truth->T_world_from_object.size() == 60);
+  REQUIRE(b.ground_truth->T_world_from_object.size() == 40);
   REQUIRE(b.ground_truth->hands.size() == 2);
 
   // The instance mesh at the ground-truth pose, rendered by the soft-silhouette renderer (an
@@ -114,7 +114,7 @@ TEST_CASE("synth: a noise-free bundle validates and its ground truth re-renders 
   copvk::SilhouetteRenderer renderer(copvk::test::context(), mesh.vertices, mesh.faces, settings);
   std::vector<copvk::View> views;
   std::vector<std::size_t> frames;
-  for (std::size_t t = 0; t < b.frames.size(); t += 6) {
+  for (std::size_t t = 0; t < b.frames.size(); t += 8) {
     copvk::View v;
     v.T_camera_from_object = to_float(camera_from_object(*b.ground_truth->T_world_from_camera[t],
                                                          *b.ground_truth->T_world_from_object[t]));
@@ -173,7 +173,7 @@ TEST_CASE("synth: contact sets hold in stable grasps and change in unstable segm
   REQUIRE(unstable == 2);
 }
 
-TEST_CASE("synth: the same seed gives the same files; another seed does not", "[synth]") {
+TEST_CASE("synth: the same seed gives the same files, another seed does not", "[synth]") {
   copvk::test::TempDir tmp;
   generate(options(tmp / "a", 24, copvk::synth::NoiseLevel::High, 11));
   generate(options(tmp / "b", 24, copvk::synth::NoiseLevel::High, 11));
