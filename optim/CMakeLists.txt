@@ -11,7 +11,8 @@ add_library(copvk_optim STATIC
   src/copvk_hand_geometry.cpp
   src/mesh_distance.cpp
   src/kabsch.cpp
-  src/contact_metrics.cpp)
+  src/contact_metrics.cpp
+  src/pose_metrics.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -20,8 +20,10 @@ add_executable(copvk
   cmd_timelines.cpp
   cmd_synth.cpp
   cmd_umetrack_overlay.cpp
-  cmd_grasps.cpp)
-target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth CLI11::CLI11 nlohmann_json::nlohmann_json)
+  cmd_grasps.cpp
+  cmd_import_hot3d_sample.cpp
+  cmd_eval.cpp)
+target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj")
 target_include_directories(copvk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

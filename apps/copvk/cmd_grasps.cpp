@@ -46,13 +46,8 @@ void add_grasps_command(CLI::App& app) {
     for (const auto& s : b.segments) std::cout << " " << describe(s);
     std::cout << "\n";
     if (json_out->empty()) return;
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& s : segments)
-      out.push_back({{"type", hit::segment_type_name(s.type)},
-                     {"first", s.first},
-                     {"last", s.last},
-                     {"hand", s.hand ? nlohmann::json(*s.hand) : nlohmann::json(nullptr)}});
-    io::write_text_file_atomic(*json_out, nlohmann::json{{"segments", out}}.dump(1) + "\n");
+    io::write_text_file_atomic(
+        *json_out, nlohmann::json{{"segments", hit::segments_json(segments)}}.dump(1) + "\n");
   });
 }
 

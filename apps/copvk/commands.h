@@ -12,4 +12,6 @@ void add_mano_topology_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_umetrack_overlay_command(CLI::App& app);
 void add_grasps_command(CLI::App& app);
+void add_import_hot3d_sample_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 }  // namespace copvk::cli

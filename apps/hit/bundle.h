@@ -35,6 +35,7 @@ struct ObjectInfo {
   std::string category;
   std::string units;           // m, cm or mm
   double metres_per_unit = 1;  // 1, 0.01 or 0.001
+  std::optional<double> diameter;  // mesh units, as BOP's models_info.json gives it
   Symmetry symmetry;
 };
 

@@ -4,17 +4,11 @@
 #include <algorithm>
 
 #include "copvk/engine/error.h"
+#include "hit/eigen_pose.h"
 #include "io/triangle_mesh.h"
 
 namespace copvk::hit {
 namespace {
-
-Eigen::Matrix4d matrix(const Matrix4& m) {
-  Eigen::Matrix4d out;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out(r, c) = m[4 * r + c];
-  return out;
-}
 
 struct Grasp {
   FrameRange range;
@@ -57,11 +51,11 @@ std::map<std::string, std::vector<ContactSet>> ground_truth_contacts(const Bundl
         sets.emplace_back();
         continue;
       }
-      const Eigen::Matrix4d object_from_camera = matrix(*wo).inverse() * matrix(*wc);
+      const Eigen::Isometry3d object_from_camera = isometry(*wo).inverse() * isometry(*wc);
       std::vector<double> in_object(per_frame);
       for (std::size_t i = 0; i < per_frame; i += 3) {
         const float* p = &hand.vertices[t * per_frame + i];
-        const Eigen::Vector4d q = object_from_camera * Eigen::Vector4d(p[0], p[1], p[2], 1);
+        const Eigen::Vector3d q = object_from_camera * Eigen::Vector3d(p[0], p[1], p[2]);
         std::copy_n(q.data(), 3, in_object.begin() + std::ptrdiff_t(i));
       }
       sets.push_back(contact_set(*surface, in_object));
@@ -127,6 +121,16 @@ std::vector<Segment> grasp_timeline(const Bundle& b,
     out.push_back(s);
     t = end + 1;
   }
+  return out;
+}
+
+nlohmann::json segments_json(const std::vector<Segment>& segments) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Segment& s : segments)
+    out.push_back({{"type", segment_type_name(s.type)},
+                   {"first", s.first},
+                   {"last", s.last},
+                   {"hand", s.hand ? nlohmann::json(*s.hand) : nlohmann::json(nullptr)}});
   return out;
 }
 

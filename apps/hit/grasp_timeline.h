@@ -2,6 +2,7 @@
 // `copvk grasps`: a bundle's ground-truth contact sets per hand, and the timeline the paper's
 // stable-grasp extraction (eq. 1) makes of them.
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,8 @@ std::map<std::string, std::vector<ContactSet>> ground_truth_contacts(const Bundl
 std::vector<Segment> grasp_timeline(const Bundle& bundle,
                                     const std::map<std::string, std::vector<ContactSet>>& contacts,
                                     double tau);
+
+// The segments as hit.json's "segments" array.
+nlohmann::json segments_json(const std::vector<Segment>& segments);
 
 }  // namespace copvk::hit

@@ -4,6 +4,7 @@
 
 #include "copvk/engine/error.h"
 #include "hit/json_fields.h"
+#include "io/atomic_file.h"
 
 namespace copvk::hit {
 
@@ -97,6 +98,16 @@ long long largest_index(const HandTopology& topology) {
   for (const auto& r : topology.contact_regions)
     for (std::uint32_t i : r) m = std::max<long long>(m, i);
   return m;
+}
+
+void write_hand_topology(const std::filesystem::path& file, const HandMesh& mesh) {
+  json faces = json::array();
+  for (std::size_t i = 0; i + 2 < mesh.faces.size(); i += 3)
+    faces.push_back({mesh.faces[i], mesh.faces[i + 1], mesh.faces[i + 2]});
+  const json doc = {{"faces", faces},
+                    {"contact_regions", mesh.contact_regions},
+                    {"fingertip_regions", mesh.fingertip_regions}};
+  io::write_text_file_atomic(file, doc.dump() + "\n");
 }
 
 }  // namespace copvk::hit

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "copvk/optim/hand_mesh.h"
 #include "hit/bundle.h"
 #include "hit/problems.h"
 
@@ -14,6 +15,9 @@ namespace copvk::hit {
 std::optional<HandTopology> read_hand_topology(const std::filesystem::path& file,
                                                const std::filesystem::path& shown_as,
                                                Problems& problems);
+
+// Writes `mesh`'s faces and contact regions as hand_topology.json (atomically).
+void write_hand_topology(const std::filesystem::path& file, const HandMesh& mesh);
 
 // The largest vertex index the topology uses, or -1 for none.
 long long largest_index(const HandTopology& topology);

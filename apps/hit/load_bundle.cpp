@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -29,17 +30,6 @@ const char* segment_type_name(SegmentType type) {
 namespace {
 
 constexpr int kFormatVersion = 1;
-
-// A mask pixel counts when a colour channel is non-zero (alpha, in 2- and 4-channel images,
-// does not).
-bool any_nonzero(const io::Image& image) {
-  const int colours =
-      image.channels == 2 || image.channels == 4 ? image.channels - 1 : image.channels;
-  for (std::size_t p = 0; p < std::size_t(image.width) * image.height; ++p)
-    for (int c = 0; c < colours; ++c)
-      if (image.pixels[p * image.channels + c] != 0.0f) return true;
-  return false;
-}
 
 class Loader {
  public:
@@ -125,7 +115,7 @@ class Loader {
       f.problem("object", "expected an object, got " + describe(*object));
       return;
     }
-    f.unknown_members(*object, "object", {"mesh", "category", "mesh_units", "symmetry"},
+    f.unknown_members(*object, "object", {"mesh", "category", "mesh_units", "diameter", "symmetry"},
                       bundle.warnings);
     ObjectInfo& o = bundle.object;
     if (auto mesh = named_file(*object, "mesh", "object", true)) {
@@ -148,6 +138,13 @@ class Loader {
         o.metres_per_unit = 0.001;
       else
         f.problem("object.mesh_units", "expected \"m\", \"cm\" or \"mm\", got \"" + *units + "\"");
+    }
+    if (auto diameter = f.number(*object, "diameter", "object", false)) {
+      if (*diameter > 0)
+        o.diameter = *diameter;
+      else
+        f.problem("object.diameter",
+                  "expected a diameter > 0 in mesh units, got " + std::to_string(*diameter));
     }
     if (const json* symmetry = f.member(*object, "symmetry", "object", false))
       read_symmetry(*symmetry);
@@ -315,7 +312,10 @@ class Loader {
       }
     };
     const auto object = check(fr.object_mask, at + ".object_mask");
-    if (object) fr.object_visible = any_nonzero(*object);
+    if (object) {
+      const std::vector<std::uint8_t> pixels = io::mask_pixels(*object);
+      fr.object_visible = std::find(pixels.begin(), pixels.end(), 1) != pixels.end();
+    }
     for (std::size_t j = 0; j < fr.occluder_masks.size(); ++j)
       check(fr.occluder_masks[j], index_path(at + ".occluder_masks", j));
     return object.has_value();

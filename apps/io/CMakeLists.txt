@@ -9,6 +9,7 @@ find_package(ZLIB REQUIRED)  # tiny_gltf.h includes <nlohmann/json.hpp>
 
 add_library(copvk_io STATIC
   atomic_file.cpp
+  staged_directory.cpp
   image_io.cpp
   load_mesh.cpp
   mesh_gltf.cpp

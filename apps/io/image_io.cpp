@@ -83,6 +83,16 @@ Image read_image(const fs::path& path) {
   return image;
 }
 
+std::vector<std::uint8_t> mask_pixels(const Image& image) {
+  const int colours =
+      image.channels == 2 || image.channels == 4 ? image.channels - 1 : image.channels;
+  std::vector<std::uint8_t> out(std::size_t(image.width) * image.height, 0);
+  for (std::size_t p = 0; p < out.size(); ++p)
+    for (int c = 0; c < colours; ++c)
+      if (image.pixels[p * image.channels + c] != 0.0f) out[p] = 1;
+  return out;
+}
+
 bool can_write_gray_image(const fs::path& path) {
   const std::string ext = lower_extension(path);
   return ext == ".png" || ext == ".exr" || ext == ".tif" || ext == ".tiff";

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -14,6 +15,10 @@ struct Image {
 // Reads an 8- or 16-bit or floating-point image with 1 to 4 channels.
 // Throws copvk::Error naming the file otherwise.
 Image read_image(const std::filesystem::path& path);
+
+// A mask's pixels, row-major: 1 where a colour channel is non-zero (alpha, in 2- and 4-channel
+// images, does not count), else 0 (docs/format.md).
+std::vector<std::uint8_t> mask_pixels(const Image& image);
 
 // Writes a one-channel image, format chosen by extension: .png as 8-bit (values clamped to
 // [0, 1] and rounded), .exr, .tif or .tiff as 32-bit float. `values` holds width * height

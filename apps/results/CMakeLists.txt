@@ -4,6 +4,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_library(copvk_results STATIC
   rigid.cpp
   poses_file.cpp
+  read_poses.cpp
   overlay.cpp
   scene_glb.cpp
   run_files.cpp

@@ -8,6 +8,7 @@ add_library(copvk_synth STATIC
   story.cpp
   noise.cpp
   frame_renderer.cpp
+  frame_files.cpp
   generator.cpp)
 add_library(copvk::synth ALIAS copvk_synth)
 target_include_directories(copvk_synth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

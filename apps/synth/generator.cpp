@@ -1,22 +1,22 @@
 #include "synth/generator.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <system_error>
 
 #include "copvk/engine/error.h"
 #include "copvk/optim/contact_metrics.h"
 #include "copvk/optim/mesh_distance.h"
+#include "hit/hand_topology.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
 #include "io/npy.h"
+#include "io/staged_directory.h"
 #include "io/triangle_mesh.h"
+#include "synth/frame_files.h"
 #include "synth/frame_renderer.h"
 #include "synth/hand_rig.h"
 #include "synth/objects.h"
@@ -46,24 +46,6 @@ json matrix_json(const Pose& p) {
 void append_matrix(std::vector<double>& out, const Pose& p) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) out.push_back(p.matrix()(r, c));
-}
-
-void append_posed(std::vector<double>& out, const HandMesh& mesh, const Pose& T) {
-  for (std::size_t i = 0; i < mesh.vertices.size(); i += 3) {
-    const Eigen::Vector3d p =
-        T * Eigen::Vector3d(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]);
-    out.insert(out.end(), {p.x(), p.y(), p.z()});
-  }
-}
-
-std::string frame_name(std::size_t t) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%06zu.png", t);
-  return name;
-}
-
-void write_mask(const fs::path& path, int w, int h, const std::vector<std::uint8_t>& mask) {
-  io::write_gray_image(path, w, h, std::vector<float>(mask.begin(), mask.end()));
 }
 
 double metres_per_unit(const std::string& units) {
@@ -98,48 +80,6 @@ std::vector<PlannedSegment> planned_timeline(const SynthOptions& o, Random& rand
   return make_consistent(std::move(plan));
 }
 
-// The output directory: written under a temporary name next to it, renamed when complete.
-class StagedDirectory {
- public:
-  explicit StagedDirectory(fs::path target) : target_(std::move(target)) {
-    std::error_code ec;
-    if (fs::exists(target_, ec) && !(fs::is_directory(target_) && fs::is_empty(target_)))
-      fail_input(target_.string() + ": exists and is not an empty directory; choose a new -o");
-    const fs::path parent = target_.parent_path().empty() ? fs::path(".") : target_.parent_path();
-    if (!fs::is_directory(parent, ec))
-      fail_input(target_.string() + ": the parent directory " + parent.string() +
-                 " does not exist");
-    std::string staged = ".";
-    staged += target_.filename().string();
-    staged += ".partial-";
-    staged += std::to_string(getpid());
-    staging_ = parent / staged;
-    fs::remove_all(staging_, ec);
-    fs::create_directories(staging_ / "images");
-    fs::create_directories(staging_ / "masks" / "object");
-    fs::create_directories(staging_ / "masks" / "left-hand");
-    fs::create_directories(staging_ / "masks" / "right-hand");
-  }
-  ~StagedDirectory() {
-    std::error_code ec;
-    if (!committed_) fs::remove_all(staging_, ec);
-  }
-  const fs::path& path() const { return staging_; }
-  void commit() {
-    std::error_code ec;
-    if (fs::is_directory(target_, ec)) fs::remove(target_, ec);  // empty, checked above
-    fs::rename(staging_, target_, ec);
-    if (ec)
-      fail_input(target_.string() +
-                 ": cannot move the finished bundle into place: " + ec.message());
-    committed_ = true;
-  }
-
- private:
-  fs::path target_, staging_;
-  bool committed_ = false;
-};
-
 // Everything written per hand side over the frames.
 struct HandTrackOut {
   std::vector<double> vertices, gt_vertices;
@@ -162,16 +102,6 @@ void ensure_detection(HandTrackOut& track, const std::vector<bool>& object_visib
       best = t;
   }
   if (best) track.detected[*best] = true;
-}
-
-json hand_topology_json(const HandRig& rig) {
-  const HandMesh mesh = rig.pose(rig.closure_pose({}));
-  json faces = json::array();
-  for (std::size_t i = 0; i < mesh.faces.size(); i += 3)
-    faces.push_back({mesh.faces[i], mesh.faces[i + 1], mesh.faces[i + 2]});
-  return {{"faces", faces},
-          {"contact_regions", mesh.contact_regions},
-          {"fingertip_regions", mesh.fingertip_regions}};
 }
 
 const char* transition_name(Transition t) {
@@ -213,7 +143,8 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   const Story story = make_story(instance, plan, rigs, main_side, story_random);
   const std::size_t F = story.frames.size();
 
-  StagedDirectory out(o.output);
+  io::StagedDirectory out(o.output);
+  make_frame_folders(out.path());
   const double min_hand_pixels = kMinHandPixels * o.image_scale * o.image_scale;
   FrameRenderer renderer(context, camera, instance);
   const std::vector<double> instance_vertices(instance.vertices.begin(), instance.vertices.end());
@@ -256,42 +187,34 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
       const std::vector<double>& dtheta = fingers[s].next(hand_random);
       const bool missed = hand_random.uniform() < noise.miss_rate;
       const Pose T_camera_from_hand = T_camera_from_world * T_world_from_hand[s];
-      append_posed(track.gt_vertices, meshes[s], T_camera_from_hand);
+      append_transformed(track.gt_vertices, meshes[s].vertices, T_camera_from_hand);
       track.visible_pixels.push_back(visible);
       track.detected.push_back(double(visible) >= min_hand_pixels && !missed);
       std::vector<double> theta = truth.hands[s].theta;
       for (std::size_t i = 0; i < theta.size(); ++i) theta[i] += dtheta[i];
       const Pose estimate = perturbed(T_camera_from_hand, dt.data(), dr.data());
-      append_posed(track.vertices, rigs[s].pose(clamp_to_limits(rigs[s].model(), theta)), estimate);
+      append_transformed(track.vertices,
+                         rigs[s].pose(clamp_to_limits(rigs[s].model(), theta)).vertices, estimate);
       track.estimates.push_back(estimate);
       const Pose T_object_from_hand = truth.T_world_from_object.inverse() * T_world_from_hand[s];
       std::vector<double> in_object;
-      append_posed(in_object, meshes[s], T_object_from_hand);
+      append_transformed(in_object, meshes[s].vertices, T_object_from_hand);
       track.contacts.push_back(contact_set(surface, in_object));
       perturb_mask(images.hand_mask[s], camera.width, camera.height, noise.mask_px,
                    noise.holes_per_frame, mask_random);
     }
     perturb_mask(images.object_mask, camera.width, camera.height, noise.mask_px,
                  noise.holes_per_frame, mask_random);
-    const std::string name = frame_name(t);
-    io::write_rgb_png(out.path() / "images" / name, camera.width, camera.height, images.rgb);
-    write_mask(out.path() / "masks" / "object" / name, camera.width, camera.height,
-               images.object_mask);
-    write_mask(out.path() / "masks" / "left-hand" / name, camera.width, camera.height,
-               images.hand_mask[0]);
-    write_mask(out.path() / "masks" / "right-hand" / name, camera.width, camera.height,
-               images.hand_mask[1]);
+    json record = write_frame_files(out.path(), t, camera.width, camera.height, images);
 
     const Pose camera_estimate =
         perturbed(truth.T_world_from_camera, camera_t.next(camera_random).data(),
                   camera_r.next(camera_random).data());
     append_matrix(gt_T_world_from_object, truth.T_world_from_object);
     append_matrix(gt_T_world_from_camera, truth.T_world_from_camera);
-    frames.push_back({{"frame", t},
-                      {"image", "images/" + name},
-                      {"object_mask", "masks/object/" + name},
-                      {"occluder_masks", {"masks/left-hand/" + name, "masks/right-hand/" + name}},
-                      {"T_world_from_camera", matrix_json(camera_estimate)}});
+    record["frame"] = t;
+    record["T_world_from_camera"] = matrix_json(camera_estimate);
+    frames.push_back(record);
   }
 
   json segments = json::array(), planned = json::array();
@@ -345,7 +268,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
         dir / ("gt_" + side + "_contacts.json"),
         json{{"threshold_m", kContactDistance}, {"frames", tracks[s].contacts}}.dump() + "\n");
     const std::string topology = side + "_topology.json";
-    io::write_text_file_atomic(dir / topology, hand_topology_json(rigs[s]).dump() + "\n");
+    hit::write_hand_topology(dir / topology, rigs[s].pose(rigs[s].closure_pose({})));
     hands[side] = {{"topology", topology},
                    {"vertices", side + "_vertices.npy"},
                    {"T_camera_from_hand", side + "_T.npy"}};
@@ -365,13 +288,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   json doc = {{"copvk_hit", 1},
               {"name", "synth_" + category + "_seed" + std::to_string(o.seed)},
               {"object", {{"mesh", "object.obj"}, {"category", category}, {"mesh_units", "m"}}},
-              {"camera",
-               {{"width", camera.width},
-                {"height", camera.height},
-                {"fx", camera.fx},
-                {"fy", camera.fy},
-                {"cx", camera.cx},
-                {"cy", camera.cy}}},
+              {"camera", camera_json(camera)},
               {"hands", hands},
               {"frames", frames},
               {"segments", segments},

@@ -1,6 +1,8 @@
 #pragma once
 // Rigid-pose helpers of the generator's motion.
 #include <Eigen/Geometry>
+#include <span>
+#include <vector>
 
 namespace copvk::synth {
 
@@ -37,6 +39,15 @@ inline Pose translation(const Eigen::Vector3d& t) {
   Pose p = Pose::Identity();
   p.translation() = t;
   return p;
+}
+
+// Appends T * p for each xyz point p of `vertices`.
+inline void append_transformed(std::vector<double>& out, std::span<const double> vertices,
+                               const Pose& T) {
+  for (std::size_t i = 0; i + 2 < vertices.size(); i += 3) {
+    const Eigen::Vector3d p = T * Eigen::Vector3d(vertices[i], vertices[i + 1], vertices[i + 2]);
+    out.insert(out.end(), {p.x(), p.y(), p.z()});
+  }
 }
 
 }  // namespace copvk::synth

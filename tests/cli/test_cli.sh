@@ -91,6 +91,16 @@ run 2 "--scale 2.000000: expected a fraction in (0, 1]" synth -o "$dir/s2" --sca
 interrupt_after 4 synth -o "$dir/s3" --frames 2000 --camera hot3d
 [ ! -e "$dir/s3" ] || fail "interrupted synth left $dir/s3"
 if ls -a "$dir" | grep -q partial; then fail "interrupted synth left a partial directory"; fi
+# eval: a run directory without DONE is an interrupted run; a poses file must be JSON of the
+# bundle's frames (tests/test_eval.cpp measures the metrics themselves).
+mkdir -p "$dir/run"
+echo '{"copvk_poses": 1, "frames": []}' >"$dir/run/poses.json"
+run 2 "no DONE file: the run was interrupted or failed" eval "$dir/run" "$dir/synth"
+touch "$dir/run/DONE"
+run 2 "$dir/run/poses.json: frames: frame 0 of segment 0 has no record" eval "$dir/run" "$dir/synth"
+echo '{"copvk_poses": 1, "frames": [' >"$dir/bad.json"
+run 2 "$dir/bad.json: not valid JSON" eval "$dir/bad.json" "$dir/synth"
+run 2 "expected a run's output directory or its poses.json" eval "$dir/none" "$dir/synth"
 interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))

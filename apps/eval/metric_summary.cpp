@@ -1,0 +1,68 @@
+#include "eval/metric_summary.h"
+
+namespace copvk::eval {
+namespace {
+
+struct Mean {
+  double sum = 0;
+  std::size_t n = 0;
+  void add(const std::optional<double>& v) {
+    if (v) sum += *v, ++n;
+  }
+  std::optional<double> value() const {
+    return n ? std::optional<double>(sum / double(n)) : std::nullopt;
+  }
+};
+
+}  // namespace
+
+MetricSummary summarise(std::string group, std::span<const SegmentMetrics* const> segments) {
+  MetricSummary s;
+  s.group = std::move(group);
+  s.segments = segments.size();
+  std::array<Mean, 3> success;
+  Mean add, rotation, translation, iou, sca, sca_truth, sca_add, sca_iou_80, sca_iou_60;
+  for (const SegmentMetrics* m : segments) {
+    if (m->add_success)
+      for (std::size_t k = 0; k < success.size(); ++k) success[k].add(double((*m->add_success)[k]));
+    add.add(m->add_m);
+    rotation.add(m->rotation_deg);
+    translation.add(m->translation_cm);
+    iou.add(m->iou);
+    sca.add(m->sca);
+    sca_truth.add(m->sca_ground_truth);
+    sca_add.add(m->sca_add);
+    sca_iou_80.add(m->sca_iou_80);
+    sca_iou_60.add(m->sca_iou_60);
+  }
+  s.with_pose = add.n;
+  s.with_iou = iou.n;
+  s.with_sca = sca.n;
+  for (std::size_t k = 0; k < success.size(); ++k) s.add_success[k] = success[k].value();
+  s.add_m = add.value();
+  s.rotation_deg = rotation.value();
+  s.translation_cm = translation.value();
+  s.iou = iou.value();
+  s.sca = sca.value();
+  s.sca_ground_truth = sca_truth.value();
+  s.sca_add = sca_add.value();
+  s.sca_iou_80 = sca_iou_80.value();
+  s.sca_iou_60 = sca_iou_60.value();
+  return s;
+}
+
+std::vector<MetricSummary> summarise_by_type(std::span<const SegmentMetrics> segments) {
+  std::vector<const SegmentMetrics*> all;
+  for (const SegmentMetrics& m : segments) all.push_back(&m);
+  std::vector<MetricSummary> out{summarise("all", all)};
+  for (const hit::SegmentType type :
+       {hit::SegmentType::Static, hit::SegmentType::Unstable, hit::SegmentType::Stable}) {
+    std::vector<const SegmentMetrics*> of_type;
+    for (const SegmentMetrics* m : all)
+      if (m->type == type) of_type.push_back(m);
+    if (!of_type.empty()) out.push_back(summarise(hit::segment_type_name(type), of_type));
+  }
+  return out;
+}
+
+}  // namespace copvk::eval
