@@ -142,7 +142,7 @@ TEST_CASE("eval: the true poses score perfectly, and moved ones by the amount mo
   CHECK(*far_stable.add_success == std::array<bool, 3>{false, false, false});
   CHECK(*far_stable.sca_add == 0);
 
-  const auto summaries = copvk::eval::summarise_by_type(near.segments);
+  const auto summaries = copvk::eval::summarise_runs(std::vector{near});
   REQUIRE(summaries.front().group == "all");
   CHECK(summaries.front().segments == b.segments.size());
   CHECK(*summaries.front().add_success[0] == 0);
@@ -232,4 +232,46 @@ TEST_CASE("eval: the real HOT3D sample's own poses", "[data]") {
   REQUIRE(grasp.sca);
   CHECK(*grasp.sca > 0.5);
   CHECK(*grasp.sca == Approx(*grasp.sca_ground_truth).margin(1e-6));
+}
+
+TEST_CASE("eval: summaries average over segments, per type and per category", "[eval]") {
+  const auto segment = [](SegmentType type, std::optional<double> add, double iou,
+                          std::optional<double> sca) {
+    copvk::eval::SegmentMetrics m;
+    m.type = type;
+    m.add_m = add;
+    if (add) m.add_success = std::array<bool, 3>{*add < 0.001, *add < 0.005, *add < 0.01};
+    m.iou = iou;
+    m.sca = sca;
+    if (sca && add) m.sca_add = *sca * double((*m.add_success)[2]);
+    return m;
+  };
+  copvk::eval::RunMetrics mug, pan;
+  mug.category = "mug";
+  pan.category = "pan";
+  mug.segments = {segment(SegmentType::Static, 0.002, 0.9, std::nullopt),
+                  segment(SegmentType::Stable, 0.02, 0.7, 0.5)};
+  pan.segments = {segment(SegmentType::Stable, 0.004, 0.8, 0.9),
+                  segment(SegmentType::Stable, std::nullopt, 0.6, 0.3)};
+  const auto s = copvk::eval::summarise_runs(std::vector{mug, pan});
+  std::vector<std::string> groups;
+  for (const auto& g : s) groups.push_back(g.group);
+  CHECK(groups == std::vector<std::string>{"all", "static", "stable", "mug", "mug static",
+                                           "mug stable", "pan", "pan stable"});
+  const auto& all = s[0];
+  CHECK(all.segments == 4);
+  CHECK(all.with_pose == 3);
+  CHECK(*all.add_success[2] == Approx(2.0 / 3.0));  // 0.002 and 0.004 under 1 cm
+  CHECK(*all.add_success[1] == Approx(2.0 / 3.0));
+  CHECK(*all.add_success[0] == 0);
+  CHECK(*all.iou == Approx(0.75));
+  CHECK(all.with_sca == 3);
+  CHECK(*all.sca == Approx((0.5 + 0.9 + 0.3) / 3));
+  CHECK(*all.sca_add == Approx((0 + 0.9) / 2));  // the segment without ground truth has none
+  const auto& pan_stable = s[7];
+  CHECK(pan_stable.segments == 2);
+  CHECK(*pan_stable.add_m == Approx(0.004));
+  CHECK(*pan_stable.iou == Approx(0.7));
+  // One category: no per-category groups, they would repeat "all".
+  CHECK(copvk::eval::summarise_runs(std::vector{mug}).size() == 3);
 }

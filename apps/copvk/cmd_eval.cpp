@@ -34,26 +34,32 @@ fs::path poses_file(const fs::path& out) {
 void add_eval_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "eval",
-      "Measure a run's poses against its bundle: ADD, rotation/translation error, IoU, SCA");
-  auto out = std::make_shared<std::string>();
-  auto dir = std::make_shared<std::string>();
+      "Measure runs' poses against their bundles: ADD, rotation/translation error, IoU, SCA");
+  auto pairs = std::make_shared<std::vector<std::string>>();
   auto json_out = std::make_shared<std::string>();
   auto device = std::make_shared<std::string>();
-  cmd->add_option("OUT", *out, "A run's output directory (or a poses.json)")->required();
-  cmd->add_option("HIT_DIR", *dir, "The bundle the run was made from")->required();
+  cmd->add_option("OUT HIT_DIR", *pairs,
+                  "A run's output directory (or its poses.json) and the bundle it was made "
+                  "from; more pairs are summarised together, per category too")
+      ->required();
   cmd->add_option("--json", *json_out, "Also write the metrics as JSON to this file");
   cmd->add_option("--device", *device, "Vulkan device for the IoU renders (see `copvk devices`)");
-  cmd->callback([out, dir, json_out, device] {
-    const hit::Bundle bundle = hit::load_bundle(*dir);
-    const auto poses = results::read_poses_json(poses_file(*out), bundle);
+  cmd->callback([pairs, json_out, device] {
+    if (pairs->size() % 2 != 0)
+      fail_input("eval: expected pairs of OUT HIT_DIR; " + pairs->back() + " has no bundle");
     ContextOptions options;
     options.device = *device;
     const Context context(options);
-    const eval::RunMetrics run = eval::evaluate_run(context, bundle, poses);
-    const auto summaries = eval::summarise_by_type(run.segments);
-    std::cout << eval::eval_table(run, summaries);
+    std::vector<eval::RunMetrics> runs;
+    for (std::size_t i = 0; i < pairs->size(); i += 2) {
+      const hit::Bundle bundle = hit::load_bundle((*pairs)[i + 1]);
+      const auto poses = results::read_poses_json(poses_file((*pairs)[i]), bundle);
+      runs.push_back(eval::evaluate_run(context, bundle, poses));
+    }
+    const auto summaries = eval::summarise_runs(runs);
+    std::cout << eval::eval_table(runs, summaries);
     if (!json_out->empty())
-      io::write_text_file_atomic(*json_out, eval::eval_json(run, summaries).dump(1) + "\n");
+      io::write_text_file_atomic(*json_out, eval::eval_json(runs, summaries).dump(1) + "\n");
   });
 }
 

@@ -39,45 +39,7 @@ std::optional<double> success(const SegmentMetrics& m, std::size_t k) {
   return double((*m.add_success)[k]);
 }
 
-}  // namespace
-
-std::string eval_table(const RunMetrics& run, const std::vector<MetricSummary>& summaries) {
-  char head[256];
-  std::snprintf(head, sizeof head,
-                "%s (%s): diameter %.2f cm (%s); ADD over %zu symmetry transform%s\n",
-                run.name.c_str(), run.category.c_str(), 100 * run.diameter_m,
-                run.diameter_from_bundle ? "object.diameter" : "from the mesh", run.symmetries,
-                run.symmetries == 1 ? "" : "s");
-  std::string out = head;
-  const std::vector<int> w = {26, 6, 7, 6, 6, 6, 6, 8, 6, 6, 7, 9, 9, 6};
-  out += "\n" + row({"segment", "frames", "ADD cm", "@1%", "@5%", "@10%", "rot deg", "trans cm",
-                     "IoU%", "SCA%", "SCA-ADD", "SCA-IoU.8", "SCA-IoU.6", "SCAgt%"},
-                    w);
-  for (const SegmentMetrics& m : run.segments)
-    out +=
-        row({describe(m), std::to_string(m.frames), cell(m.add_m, 100, "%.2f"),
-             cell(success(m, 0), 100, "%.0f"), cell(success(m, 1), 100, "%.0f"),
-             cell(success(m, 2), 100, "%.0f"), cell(m.rotation_deg, 1, "%.2f"),
-             cell(m.translation_cm, 1, "%.2f"), cell(m.iou, 100, "%.1f"), cell(m.sca, 100, "%.1f"),
-             cell(m.sca_add, 100, "%.1f"), cell(m.sca_iou_80, 100, "%.1f"),
-             cell(m.sca_iou_60, 100, "%.1f"), cell(m.sca_ground_truth, 100, "%.1f")},
-            w);
-  out += "\n" + row({"summary (segments)", "n", "ADD cm", "ADD@1", "ADD@5", "ADD@10", "rot deg",
-                     "trans cm", "IoU%", "SCA%", "SCA-ADD", "SCA-IoU.8", "SCA-IoU.6", "SCAgt%"},
-                    w);
-  for (const MetricSummary& s : summaries)
-    out +=
-        row({s.group, std::to_string(s.segments), cell(s.add_m, 100, "%.2f"),
-             cell(s.add_success[0], 100, "%.1f"), cell(s.add_success[1], 100, "%.1f"),
-             cell(s.add_success[2], 100, "%.1f"), cell(s.rotation_deg, 1, "%.2f"),
-             cell(s.translation_cm, 1, "%.2f"), cell(s.iou, 100, "%.1f"), cell(s.sca, 100, "%.1f"),
-             cell(s.sca_add, 100, "%.1f"), cell(s.sca_iou_80, 100, "%.1f"),
-             cell(s.sca_iou_60, 100, "%.1f"), cell(s.sca_ground_truth, 100, "%.1f")},
-            w);
-  return out;
-}
-
-nlohmann::json eval_json(const RunMetrics& run, const std::vector<MetricSummary>& summaries) {
+nlohmann::json run_json(const RunMetrics& run) {
   nlohmann::json segments = nlohmann::json::array();
   for (const SegmentMetrics& m : run.segments) {
     nlohmann::json s = {{"index", m.index},
@@ -100,6 +62,61 @@ nlohmann::json eval_json(const RunMetrics& run, const std::vector<MetricSummary>
     s["add_success"] = m.add_success ? nlohmann::json(*m.add_success) : nlohmann::json(nullptr);
     segments.push_back(s);
   }
+  return {{"name", run.name},
+          {"category", run.category},
+          {"diameter_m", run.diameter_m},
+          {"diameter_source", run.diameter_from_bundle ? "object.diameter" : "mesh"},
+          {"symmetries", run.symmetries},
+          {"segments", segments}};
+}
+
+}  // namespace
+
+std::string eval_table(std::span<const RunMetrics> runs,
+                       const std::vector<MetricSummary>& summaries) {
+  const std::vector<int> w = {26, 6, 7, 6, 6, 6, 6, 8, 6, 6, 7, 9, 9, 6};
+  std::string out;
+  for (const RunMetrics& run : runs) {
+    char head[512];
+    std::snprintf(head, sizeof head,
+                  "%s (%s): diameter %.2f cm (%s); ADD over %zu symmetry transform%s\n",
+                  run.name.c_str(), run.category.c_str(), 100 * run.diameter_m,
+                  run.diameter_from_bundle ? "object.diameter" : "from the mesh", run.symmetries,
+                  run.symmetries == 1 ? "" : "s");
+    out += head;
+    out += row({"segment", "frames", "ADD cm", "@1%", "@5%", "@10%", "rot deg", "trans cm", "IoU%",
+                "SCA%", "SCA-ADD", "SCA-IoU.8", "SCA-IoU.6", "SCAgt%"},
+               w);
+    for (const SegmentMetrics& m : run.segments)
+      out += row(
+          {describe(m), std::to_string(m.frames), cell(m.add_m, 100, "%.2f"),
+           cell(success(m, 0), 100, "%.0f"), cell(success(m, 1), 100, "%.0f"),
+           cell(success(m, 2), 100, "%.0f"), cell(m.rotation_deg, 1, "%.2f"),
+           cell(m.translation_cm, 1, "%.2f"), cell(m.iou, 100, "%.1f"), cell(m.sca, 100, "%.1f"),
+           cell(m.sca_add, 100, "%.1f"), cell(m.sca_iou_80, 100, "%.1f"),
+           cell(m.sca_iou_60, 100, "%.1f"), cell(m.sca_ground_truth, 100, "%.1f")},
+          w);
+    out += "\n";
+  }
+  out += row({"summary (segments)", "n", "ADD cm", "ADD@1", "ADD@5", "ADD@10", "rot deg",
+              "trans cm", "IoU%", "SCA%", "SCA-ADD", "SCA-IoU.8", "SCA-IoU.6", "SCAgt%"},
+             w);
+  for (const MetricSummary& s : summaries)
+    out +=
+        row({s.group, std::to_string(s.segments), cell(s.add_m, 100, "%.2f"),
+             cell(s.add_success[0], 100, "%.1f"), cell(s.add_success[1], 100, "%.1f"),
+             cell(s.add_success[2], 100, "%.1f"), cell(s.rotation_deg, 1, "%.2f"),
+             cell(s.translation_cm, 1, "%.2f"), cell(s.iou, 100, "%.1f"), cell(s.sca, 100, "%.1f"),
+             cell(s.sca_add, 100, "%.1f"), cell(s.sca_iou_80, 100, "%.1f"),
+             cell(s.sca_iou_60, 100, "%.1f"), cell(s.sca_ground_truth, 100, "%.1f")},
+            w);
+  return out;
+}
+
+nlohmann::json eval_json(std::span<const RunMetrics> runs,
+                         const std::vector<MetricSummary>& summaries) {
+  nlohmann::json runs_json = nlohmann::json::array();
+  for (const RunMetrics& run : runs) runs_json.push_back(run_json(run));
   nlohmann::json groups = nlohmann::json::array();
   for (const MetricSummary& s : summaries)
     groups.push_back({{"group", s.group},
@@ -119,13 +136,8 @@ nlohmann::json eval_json(const RunMetrics& run, const std::vector<MetricSummary>
                       {"sca_iou_0.8", value(s.sca_iou_80)},
                       {"sca_iou_0.6", value(s.sca_iou_60)}});
   return {{"copvk_eval", 1},
-          {"name", run.name},
-          {"category", run.category},
-          {"diameter_m", run.diameter_m},
-          {"diameter_source", run.diameter_from_bundle ? "object.diameter" : "mesh"},
-          {"symmetries", run.symmetries},
           {"add_thresholds", kAddThresholds},
-          {"segments", segments},
+          {"runs", runs_json},
           {"summaries", groups}};
 }
 

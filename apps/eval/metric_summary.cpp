@@ -1,5 +1,7 @@
 #include "eval/metric_summary.h"
 
+#include <map>
+
 namespace copvk::eval {
 namespace {
 
@@ -51,16 +53,32 @@ MetricSummary summarise(std::string group, std::span<const SegmentMetrics* const
   return s;
 }
 
-std::vector<MetricSummary> summarise_by_type(std::span<const SegmentMetrics> segments) {
+std::vector<MetricSummary> summarise_runs(std::span<const RunMetrics> runs) {
+  constexpr hit::SegmentType kTypes[] = {hit::SegmentType::Static, hit::SegmentType::Unstable,
+                                         hit::SegmentType::Stable};
   std::vector<const SegmentMetrics*> all;
-  for (const SegmentMetrics& m : segments) all.push_back(&m);
+  std::map<std::string, std::vector<const SegmentMetrics*>> by_category;
+  for (const RunMetrics& run : runs)
+    for (const SegmentMetrics& m : run.segments) {
+      all.push_back(&m);
+      by_category[run.category].push_back(&m);
+    }
+  const auto of_type = [](const std::vector<const SegmentMetrics*>& from, hit::SegmentType t) {
+    std::vector<const SegmentMetrics*> out;
+    for (const SegmentMetrics* m : from)
+      if (m->type == t) out.push_back(m);
+    return out;
+  };
   std::vector<MetricSummary> out{summarise("all", all)};
-  for (const hit::SegmentType type :
-       {hit::SegmentType::Static, hit::SegmentType::Unstable, hit::SegmentType::Stable}) {
-    std::vector<const SegmentMetrics*> of_type;
-    for (const SegmentMetrics* m : all)
-      if (m->type == type) of_type.push_back(m);
-    if (!of_type.empty()) out.push_back(summarise(hit::segment_type_name(type), of_type));
+  for (const hit::SegmentType t : kTypes)
+    if (const auto segments = of_type(all, t); !segments.empty())
+      out.push_back(summarise(hit::segment_type_name(t), segments));
+  if (by_category.size() < 2) return out;
+  for (const auto& [category, segments] : by_category) {
+    out.push_back(summarise(category, segments));
+    for (const hit::SegmentType t : kTypes)
+      if (const auto typed = of_type(segments, t); !typed.empty())
+        out.push_back(summarise(category + " " + hit::segment_type_name(t), typed));
   }
   return out;
 }

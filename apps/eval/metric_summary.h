@@ -24,7 +24,9 @@ struct MetricSummary {
 
 MetricSummary summarise(std::string group, std::span<const SegmentMetrics* const> segments);
 
-// "all", then one group per segment type present, in the order static, unstable, stable.
-std::vector<MetricSummary> summarise_by_type(std::span<const SegmentMetrics> segments);
+// Over every segment of `runs`: "all", then per segment type present (static, unstable,
+// stable); where the runs have more than one object category, per category ("mug") and per
+// category and type ("mug stable"), categories in alphabetical order.
+std::vector<MetricSummary> summarise_runs(std::span<const RunMetrics> runs);
 
 }  // namespace copvk::eval

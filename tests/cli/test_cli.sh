@@ -101,6 +101,7 @@ run 2 "$dir/run/poses.json: frames: frame 0 of segment 0 has no record" eval "$d
 echo '{"copvk_poses": 1, "frames": [' >"$dir/bad.json"
 run 2 "$dir/bad.json: not valid JSON" eval "$dir/bad.json" "$dir/synth"
 run 2 "expected a run's output directory or its poses.json" eval "$dir/none" "$dir/synth"
+run 2 "expected pairs of OUT HIT_DIR; $dir/run has no bundle" eval "$dir/run" "$dir/synth" "$dir/run"
 interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))
