@@ -91,6 +91,13 @@ run 2 "--scale 2.000000: expected a fraction in (0, 1]" synth -o "$dir/s2" --sca
 interrupt_after 4 synth -o "$dir/s3" --frames 2000 --camera hot3d
 [ ! -e "$dir/s3" ] || fail "interrupted synth left $dir/s3"
 if ls -a "$dir" | grep -q partial; then fail "interrupted synth left a partial directory"; fi
+# grasps --write-bundle: the timeline eq. 1 finds replaces the bundle's, which still validates.
+cp -r "$dir/synth" "$dir/regrasp"
+run 0 "segments into $dir/regrasp/hit.json" grasps "$dir/regrasp" --write-bundle
+run 0 "ok: synth_mug_seed4: 30 frames" validate "$dir/regrasp"
+"$copvk" grasps "$dir/regrasp" >"$dir/out" 2>&1
+found=$(grep "^found" "$dir/out" | sed 's/^found (tau 0.5)://')
+grep -q "^bundle's: *$found\$" "$dir/out" || fail "the written timeline is not the one found: $(cat "$dir/out")"
 # eval: a run directory without DONE is an interrupted run; a poses file must be JSON of the
 # bundle's frames (tests/test_eval.cpp measures the metrics themselves).
 mkdir -p "$dir/run"
