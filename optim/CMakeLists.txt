@@ -12,7 +12,10 @@ add_library(copvk_optim STATIC
   src/mesh_distance.cpp
   src/kabsch.cpp
   src/contact_metrics.cpp
-  src/pose_metrics.cpp)
+  src/pose_metrics.cpp
+  src/adam.cpp
+  src/pose_parameters.cpp
+  src/segment_solver.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

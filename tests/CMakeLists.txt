@@ -38,7 +38,8 @@ add_executable(copvk_tests
   test_contact_metrics.cpp
   test_grasps.cpp
   test_pose_metrics.cpp
-  test_eval.cpp)
+  test_eval.cpp
+  test_segment_solver.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)

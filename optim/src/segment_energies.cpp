@@ -5,6 +5,7 @@
 #include <string>
 
 #include "copvk/engine/error.h"
+#include "copvk/optim/pose_metrics.h"
 
 namespace copvk {
 namespace {
@@ -71,11 +72,20 @@ struct SegmentEnergies::Impl {
     return targets.emplace(K, renderer.prepare_targets(labels)).first->second;
   }
 
-  SegmentEvaluation evaluate(std::span<const std::array<float, 16>> poses,
-                             std::span<const float> scales, const SegmentWeights& weights) {
+  std::vector<View> views_of(std::span<const std::array<float, 16>> poses,
+                             std::span<const float> scales) const {
+    const std::uint32_t T = segment.frames;
+    std::vector<View> views(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      views[i] = {multiply(segment.T_camera_from_frame[i % T], poses[i]), scales[i / T],
+                  segment.crop_intrinsics[i % T]};
+    return views;
+  }
+
+  void check(std::span<const std::array<float, 16>> poses, std::span<const float> scales) const {
     const std::uint32_t T = segment.frames;
     if (T == 0) fail_input("segment energies: set_segment() before evaluate()");
-    const std::size_t K = scales.size(), V = object.vertices.size() / 3;
+    const std::size_t K = scales.size();
     if (K == 0) fail_input("segment energies: no initialisations (K = 0)");
     if (poses.size() != K * T)
       fail_input("segment energies: " + std::to_string(poses.size()) +
@@ -84,6 +94,27 @@ struct SegmentEnergies::Impl {
       if (!(std::isfinite(scales[k]) && scales[k] > 0))
         fail_input("segment energies: scale of init " + std::to_string(k) +
                    " must be a positive finite number");
+  }
+
+  std::vector<double> ious(std::span<const std::array<float, 16>> poses,
+                           std::span<const float> scales) {
+    check(poses, scales);
+    const std::size_t pixels = std::size_t(renderer.settings().width) * renderer.settings().height;
+    const std::vector<float> silhouettes = renderer.render(views_of(poses, scales));
+    std::vector<double> out(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      out[i] = occlusion_aware_iou(
+                   std::span(silhouettes).subspan(i * pixels, pixels),
+                   std::span(segment.labels).subspan((i % segment.frames) * pixels, pixels))
+                   .value_or(0.0);
+    return out;
+  }
+
+  SegmentEvaluation evaluate(std::span<const std::array<float, 16>> poses,
+                             std::span<const float> scales, const SegmentWeights& weights) {
+    check(poses, scales);
+    const std::uint32_t T = segment.frames;
+    const std::size_t K = scales.size(), V = object.vertices.size() / 3;
 
     SegmentEvaluation out;
     out.mask.assign(K, 0.0);
@@ -103,11 +134,8 @@ struct SegmentEnergies::Impl {
       out.pull = geo.pull;
     }
     if (weights.mask) {
-      std::vector<View> views(K * T);
-      for (std::size_t i = 0; i < K * T; ++i)
-        views[i] = {multiply(segment.T_camera_from_frame[i % T], poses[i]), scales[i / T],
-                    segment.crop_intrinsics[i % T]};
-      const auto mask = renderer.mask_loss(views, targets_for(K), MaskLossKind::Normalized);
+      const auto mask =
+          renderer.mask_loss(views_of(poses, scales), targets_for(K), MaskLossKind::Normalized);
       for (std::size_t i = 0; i < K * T; ++i) {
         out.mask_per_view[i] = mask.loss[i];
         out.mask[i / T] += mask.loss[i];
@@ -138,6 +166,13 @@ SegmentEnergies::SegmentEnergies(const Context& context, ObjectMesh object,
 SegmentEnergies::~SegmentEnergies() = default;
 
 void SegmentEnergies::set_segment(SegmentFrames frames) { impl_->set_segment(std::move(frames)); }
+
+std::uint32_t SegmentEnergies::frames() const { return impl_->segment.frames; }
+
+std::vector<double> SegmentEnergies::ious(std::span<const std::array<float, 16>> poses,
+                                          std::span<const float> scales) {
+  return impl_->ious(poses, scales);
+}
 
 SegmentEvaluation SegmentEnergies::evaluate(std::span<const std::array<float, 16>> poses,
                                             std::span<const float> scales,

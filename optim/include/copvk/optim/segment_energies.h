@@ -58,9 +58,13 @@ class SegmentEnergies {
 
   // Checks and uploads the segment; the targets are packed once here for all evaluations.
   void set_segment(SegmentFrames frames);
+  std::uint32_t frames() const;  // T of the segment set, 0 before
   // `poses`: K x T T_frame_from_object, row-major, (k, t) at k T + t; `scales`: K.
   SegmentEvaluation evaluate(std::span<const std::array<float, 16>> poses,
                              std::span<const float> scales, const SegmentWeights& weights = {});
+  // K x T: SPEC.md's occlusion-aware IoU of each view (S > 0.5 against its crop's labels).
+  std::vector<double> ious(std::span<const std::array<float, 16>> poses,
+                           std::span<const float> scales);
 
  private:
   struct Impl;

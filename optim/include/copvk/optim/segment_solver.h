@@ -1,0 +1,53 @@
+#pragma once
+// One segment's optimisation (SPEC.md "Parameters, optimiser"): every initialisation's
+// parameters updated by Adam from one batched evaluation of all energies per step.
+#include <Eigen/Geometry>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "copvk/optim/adam.h"
+#include "copvk/optim/pose_parameters.h"
+#include "copvk/optim/segment_energies.h"
+
+namespace copvk {
+
+// One initialisation: the pose every frame starts from (T_frame_from_object, the frame being
+// the segment's: world for static segments, hand for hand segments) and the object scale.
+struct SegmentStart {
+  Eigen::Isometry3d T_frame_from_object = Eigen::Isometry3d::Identity();
+  double scale = 1;
+  std::string source;  // "yaw 3", "prior 2", "propagated from segment 1", ...
+};
+
+struct SolverSettings {
+  PoseLayout layout = PoseLayout::PerFrame;
+  bool optimise_scale = true;
+  int iterations = 200;
+  AdamSettings adam;
+  SegmentWeights weights;
+};
+
+struct SolvedStart {
+  std::string source;
+  std::vector<Eigen::Isometry3d> poses;  // T, T_frame_from_object
+  double scale = 1;
+  // At the returned poses, weights included, summed over the T frames.
+  double mask = 0, stable_grasp = 0, push = 0, pull = 0, total = 0;
+  double iou = 0;  // mean over the T frames
+  // The parameters stopped being usable (non-finite, a rotation that cannot be rebuilt, a
+  // non-positive scale); the poses are the last usable ones.
+  bool diverged = false;
+  std::size_t zeroed_gradients = 0;  // non-finite gradient entries taken as 0
+};
+
+// Optimises every start together: each step evaluates all energies of the starts still
+// running in one call and updates each by its own Adam. `energies` must have its segment set.
+// `on_step(step, best_total)` is called after each step (progress, interruption).
+std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
+                                       std::span<const SegmentStart> starts,
+                                       const SolverSettings& settings,
+                                       const std::function<void(int, double)>& on_step = {});
+
+}  // namespace copvk

@@ -1,0 +1,102 @@
+#include "copvk/optim/segment_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "copvk/engine/error.h"
+
+namespace copvk {
+namespace {
+
+struct Running {
+  PoseParameters params;
+  Adam adam;
+  Eigen::VectorXd last_valid;
+  bool diverged = false;
+  std::size_t zeroed = 0;
+};
+
+// The poses and scales of the given starts, as SegmentEnergies takes them.
+void batch(const std::vector<Running>& runs, const std::vector<std::size_t>& which,
+           std::vector<std::array<float, 16>>& poses, std::vector<float>& scales) {
+  poses.clear();
+  scales.clear();
+  for (std::size_t k : which) {
+    const auto m = runs[k].params.matrices();
+    poses.insert(poses.end(), m.begin(), m.end());
+    scales.push_back(float(runs[k].params.scale()));
+  }
+}
+
+}  // namespace
+
+std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
+                                       std::span<const SegmentStart> starts,
+                                       const SolverSettings& settings,
+                                       const std::function<void(int, double)>& on_step) {
+  if (starts.empty()) fail_input("segment solver: no initialisations");
+  if (settings.iterations < 0) fail_input("segment solver: negative iteration count");
+  std::vector<Running> runs;
+  std::uint32_t T = 0;
+  for (const SegmentStart& s : starts) {
+    PoseParameters p(settings.layout, energies.frames(), s.T_frame_from_object, s.scale,
+                     settings.optimise_scale);
+    T = p.frames();
+    runs.push_back({p, Adam(std::size_t(p.values().size()), settings.adam), p.values()});
+  }
+
+  std::vector<std::array<float, 16>> poses;
+  std::vector<float> scales;
+  for (int step = 0; step < settings.iterations; ++step) {
+    std::vector<std::size_t> active;
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      if (!runs[k].diverged) active.push_back(k);
+    if (active.empty()) break;
+    batch(runs, active, poses, scales);
+    const SegmentEvaluation e = energies.evaluate(poses, scales, settings.weights);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      Running& r = runs[active[a]];
+      if (!std::isfinite(e.total[a])) {
+        r.diverged = true;
+        r.params.values() = r.last_valid;
+        continue;
+      }
+      best = std::min(best, e.total[a]);
+      r.last_valid = r.params.values();
+      const Eigen::VectorXd g = r.params.gradient(std::span(e.grad).subspan(a * T, T));
+      r.zeroed += r.adam.step(r.params.values(), g);
+      if (!r.params.valid()) {
+        r.diverged = true;
+        r.params.values() = r.last_valid;
+      }
+    }
+    if (on_step) on_step(step + 1, best);
+  }
+
+  std::vector<std::size_t> all(runs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) all[k] = k;
+  batch(runs, all, poses, scales);
+  const SegmentEvaluation e = energies.evaluate(poses, scales, settings.weights);
+  const std::vector<double> ious = energies.ious(poses, scales);
+  std::vector<SolvedStart> out;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    SolvedStart s;
+    s.source = starts[k].source;
+    for (std::uint32_t t = 0; t < T; ++t) s.poses.push_back(runs[k].params.pose(t));
+    s.scale = runs[k].params.scale();
+    s.mask = e.mask[k];
+    s.stable_grasp = e.stable_grasp[k];
+    s.push = e.push[k];
+    s.pull = e.pull[k];
+    s.total = e.total[k];
+    for (std::uint32_t t = 0; t < T; ++t) s.iou += ious[k * T + t] / T;
+    s.diverged = runs[k].diverged;
+    s.zeroed_gradients = runs[k].zeroed;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace copvk

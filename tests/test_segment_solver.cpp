@@ -1,0 +1,175 @@
+// The optimiser's pieces: Adam, the pose parameters and their gradients (against central
+// differences), and the batched segment solver recovering a known pose from masks.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+
+#include "copvk/engine/error.h"
+#include "copvk/optim/adam.h"
+#include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/pose_parameters.h"
+#include "copvk/optim/segment_solver.h"
+#include "support/scenes.h"
+#include "support/test_context.h"
+
+using namespace copvk;
+
+namespace {
+
+Eigen::Isometry3d pose_of(const Eigen::Vector3d& axis_angle, const Eigen::Vector3d& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (axis_angle.norm() > 0)
+    T.linear() = Eigen::AngleAxisd(axis_angle.norm(), axis_angle.normalized()).toRotationMatrix();
+  T.translation() = t;
+  return T;
+}
+
+std::array<float, 16> row_major(const Eigen::Isometry3d& T) {
+  std::array<float, 16> out{};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out[std::size_t(4 * r + c)] = float(T.matrix()(r, c));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Adam: first steps move by the learning rate, and a quadratic converges", "[solver]") {
+  Adam adam(3, {0.1});
+  Eigen::VectorXd x(3);
+  x << 1, -2, 0.5;
+  Eigen::VectorXd g(3);
+  g << 4, -0.001, 0;
+  adam.step(x, g);
+  // m_hat / sqrt(v_hat) = g / |g| on the first step: each moves by lr against its gradient's
+  // sign; a zero gradient does not move.
+  CHECK(x[0] == Approx(0.9).epsilon(1e-6));
+  CHECK(x[1] == Approx(-1.9).epsilon(1e-4));
+  CHECK(x[2] == 0.5);
+
+  const Eigen::Vector3d target(0.3, -0.7, 2.0), curvature(1, 10, 100);
+  Adam fit(3, {0.05});
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(3);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::VectorXd grad = 2 * curvature.cwiseProduct(y - target);
+    fit.step(y, grad);
+  }
+  CHECK((y - target).norm() < 1e-3);
+}
+
+TEST_CASE("Adam: non-finite gradient entries count as zero", "[solver]") {
+  Adam adam(3);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(3), g(3);
+  g << std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), 1;
+  CHECK(adam.step(x, g) == 2);
+  CHECK(x[0] == 1);
+  CHECK(x[1] == 1);
+  CHECK(x[2] < 1);
+  CHECK_THROWS_AS(adam.step(x, Eigen::VectorXd::Ones(2)), Error);
+}
+
+TEST_CASE("pose parameters: gradients match central differences, both layouts", "[solver]") {
+  // E = sum_t <W_t, R_t> + w_t . t_t + c_t s: linear in each pose, so dE/dR_t = W_t,
+  // dE/dt_t = w_t and dE/ds = sum_t c_t, exactly what SegmentEvaluation::grad holds.
+  const std::uint32_t T = 3;
+  std::vector<PoseGradient> per_frame(T);
+  for (std::uint32_t t = 0; t < T; ++t) {
+    per_frame[t].rotation = Eigen::Matrix3d::Random();
+    per_frame[t].translation = Eigen::Vector3d::Random();
+    per_frame[t].scale = 0.3 * (t + 1);
+  }
+  const auto energy = [&](const PoseParameters& p) {
+    double e = 0;
+    for (std::uint32_t t = 0; t < T; ++t) {
+      const Eigen::Isometry3d pose = p.pose(t);
+      e += (per_frame[t].rotation.cwiseProduct(pose.linear())).sum() +
+           per_frame[t].translation.dot(pose.translation()) + per_frame[t].scale * p.scale();
+    }
+    return e;
+  };
+  for (PoseLayout layout : {PoseLayout::Shared, PoseLayout::PerFrame}) {
+    PoseParameters p(layout, T, pose_of({0.3, -0.5, 0.8}, {0.1, 0.2, 0.5}), 1.1, true);
+    CHECK(p.values().size() == (layout == PoseLayout::Shared ? 10 : 28));
+    // Off the orthonormal manifold, where Gram-Schmidt does real work.
+    p.values().head<6>() += Eigen::Matrix<double, 6, 1>::Random() * 0.2;
+    const Eigen::VectorXd analytic = p.gradient(per_frame);
+    for (Eigen::Index i = 0; i < p.values().size(); ++i) {
+      const double h = 1e-6, x = p.values()[i];
+      p.values()[i] = x + h;
+      const double up = energy(p);
+      p.values()[i] = x - h;
+      const double down = energy(p);
+      p.values()[i] = x;
+      INFO("layout " << int(layout) << " value " << i);
+      CHECK(analytic[i] == Approx((up - down) / (2 * h)).margin(1e-6));
+    }
+  }
+  PoseParameters held(PoseLayout::Shared, T, Eigen::Isometry3d::Identity(), 0.8, false);
+  CHECK(held.values().size() == 9);
+  CHECK(held.scale() == 0.8);
+  CHECK(held.valid());
+  held.values()[0] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(held.valid());
+}
+
+TEST_CASE("segment solver: a static object is found from its masks, starts batched", "[solver]") {
+  constexpr int kSize = 64;
+  test::Mesh mesh = test::two_boxes();
+  for (float& v : mesh.vertices) v *= 0.1f;  // 13 cm long
+  ObjectMesh object{mesh.vertices, mesh.faces, angle_weighted_normals(mesh.vertices, mesh.faces)};
+  const Intrinsics K{90, 90, kSize / 2.0f, kSize / 2.0f};
+  const Eigen::Isometry3d truth = pose_of({0.2, 0.4, -0.3}, {0.01, -0.02, 0.0});
+  SegmentFrames frames;
+  frames.frames = 4;
+  SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, {kSize, kSize});
+  for (int t = 0; t < 4; ++t) {
+    // Cameras 0.45 m away, around the object: a silhouette from each side.
+    const Eigen::Isometry3d camera_from_world =
+        pose_of({0, 0, 0}, {0, 0, 0.45}) * pose_of({0.5 * t, 0.8 * t, 0}, {0, 0, 0});
+    frames.T_camera_from_frame.push_back(row_major(camera_from_world));
+    frames.crop_intrinsics.push_back(K);
+    const View view{row_major(camera_from_world * truth), 1.0f, K};
+    for (float s : renderer.render(std::span(&view, 1)))
+      frames.labels.push_back(std::uint8_t(s > 0.5f ? Label::Object : Label::Background));
+  }
+  SegmentEnergies energies(test::context(), object, {kSize, kSize});
+  energies.set_segment(frames);
+
+  const SegmentStart near{truth * pose_of({0.12, -0.1, 0.05}, {0.012, -0.008, 0.01}), 1.0, "near"};
+  const SegmentStart far{truth * pose_of({2.5, 0.3, 0}, {0.03, 0.02, 0}), 1.0, "far"};
+  SolverSettings settings;
+  settings.layout = PoseLayout::Shared;
+  settings.optimise_scale = false;
+  settings.iterations = 150;
+  int steps = 0;
+  const auto together = solve_segment(energies, std::vector{near, far}, settings,
+                                      [&](int step, double) { steps = step; });
+  CHECK(steps == 150);
+  REQUIRE(together.size() == 2);
+  const auto mean_error = [&](const Eigen::Isometry3d& pose) {
+    double sum = 0;
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+      const Eigen::Vector3d p(mesh.vertices[3 * v], mesh.vertices[3 * v + 1],
+                              mesh.vertices[3 * v + 2]);
+      sum += (truth * p - pose * p).norm();
+    }
+    return sum / double(mesh.vertex_count());
+  };
+  const double before = mean_error(near.T_frame_from_object);
+  const double after = mean_error(together[0].poses[0]);
+  INFO("mean vertex error " << before << " m -> " << after << " m; IoU " << together[0].iou
+                            << ", the far start's " << together[1].iou);
+  CHECK(before > 0.015);
+  CHECK(after < 0.004);
+  CHECK(together[0].iou > 0.9);
+  CHECK(together[0].iou > together[1].iou);
+  CHECK(together[0].source == "near");
+  CHECK_FALSE(together[0].diverged);
+  CHECK(together[0].zeroed_gradients == 0);
+
+  // Batched starts do not interact: alone, the near start ends in the same place.
+  const auto alone = solve_segment(energies, std::vector{near}, settings);
+  CHECK(alone[0].poses[0].isApprox(together[0].poses[0], 1e-5));
+  CHECK(alone[0].total == Approx(together[0].total).epsilon(1e-5));
+}
