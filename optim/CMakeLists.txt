@@ -13,6 +13,7 @@ add_library(copvk_optim STATIC
   src/kabsch.cpp
   src/contact_metrics.cpp
   src/pose_metrics.cpp
+  src/grasp_priors.cpp
   src/adam.cpp
   src/pose_parameters.cpp
   src/segment_solver.cpp)

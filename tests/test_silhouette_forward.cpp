@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "copvk/engine/error.h"
 #include "support/scenes.h"
 #include "support/test_context.h"
 
@@ -57,6 +58,25 @@ TEST_CASE("forward matches the reference with another blur and split list passes
   s.max_list_pass = 3;     // many passes per tile: the pass boundaries must not change results
   s.max_chunk_images = 2;  // several submissions per batch
   check_forward(test::icosphere(1), 36, 36, 35.0f, 5, 4, s);
+}
+
+TEST_CASE("a renderer whose blur is changed renders as one made with that blur", "[forward]") {
+  const test::Mesh mesh = test::two_boxes();
+  std::mt19937 rng(9);
+  std::vector<View> views;
+  for (int i = 0; i < 3; ++i) views.push_back(test::random_view(rng, 3.0f, 40.0f, 40, 36));
+  RenderSettings wide{40, 36}, sharp{40, 36};
+  wide.sigma_px = 4.0f;
+  sharp.sigma_px = 0.2f;
+  SilhouetteRenderer changed(test::context(), mesh.vertices, mesh.faces, wide);
+  const std::vector<float> before = changed.render(views);
+  changed.set_sigma(0.2f);
+  CHECK(changed.settings().sigma_px == 0.2f);
+  SilhouetteRenderer made(test::context(), mesh.vertices, mesh.faces, sharp);
+  const std::vector<float> after = changed.render(views), expected = made.render(views);
+  CHECK(after == expected);
+  CHECK(after != before);
+  CHECK_THROWS_AS(changed.set_sigma(0.0f), Error);
 }
 
 TEST_CASE("faces behind the near plane are skipped and empty views are blank", "[forward]") {

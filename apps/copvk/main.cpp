@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   copvk::cli::add_grasps_command(app);
   copvk::cli::add_import_hot3d_sample_command(app);
   copvk::cli::add_eval_command(app);
+  copvk::cli::add_run_command(app);
+  copvk::cli::add_priors_command(app);
   copvk::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);

@@ -4,8 +4,7 @@
 
 #include "copvk/engine/silhouette_renderer.h"
 #include "copvk/optim/pose_metrics.h"
-#include "copvk/optim/roi_crop.h"
-#include "io/image_io.h"
+#include "hit/frame_crop.h"
 
 namespace copvk::eval {
 namespace {
@@ -17,29 +16,6 @@ struct CropTarget {
   View view;
   std::vector<std::uint8_t> labels;
 };
-
-std::optional<CropTarget> crop_target(const hit::Bundle& bundle, std::size_t i,
-                                      const results::FramePose& pose, int size) {
-  const hit::Frame& fr = bundle.frames[i];
-  const int w = fr.camera.width, h = fr.camera.height;
-  const std::vector<std::uint8_t> object = io::mask_pixels(io::read_image(fr.object_mask));
-  const auto crop = object_crop(object, w, h);
-  if (!crop) return std::nullopt;
-  std::vector<std::uint8_t> occluder;
-  for (const auto& file : fr.occluder_masks) {
-    const std::vector<std::uint8_t> m = io::mask_pixels(io::read_image(file));
-    if (occluder.empty()) occluder.assign(m.size(), 0);
-    for (std::size_t p = 0; p < m.size(); ++p) occluder[p] |= m[p];
-  }
-  CropTarget t;
-  t.frame = i;
-  t.labels = crop_labels(object, occluder, w, h, *crop, size);
-  std::copy(pose.T_camera_from_object.begin(), pose.T_camera_from_object.end(),
-            t.view.T_camera_from_object.begin());
-  t.view.scale = float(pose.scale);
-  t.view.K = crop_intrinsics({fr.camera.fx, fr.camera.fy, fr.camera.cx, fr.camera.cy}, *crop, size);
-  return t;
-}
 
 }  // namespace
 
@@ -66,7 +42,14 @@ std::vector<std::optional<double>> frame_ious(const Context& context, const hit:
   };
   for (std::size_t i = 0; i < bundle.frames.size(); ++i) {
     if (!poses[i] || !bundle.frames[i].object_visible) continue;
-    if (auto t = crop_target(bundle, i, *poses[i], render_size)) batch.push_back(std::move(*t));
+    if (auto crop = hit::frame_crop(bundle, i, render_size)) {
+      View view;
+      std::copy(poses[i]->T_camera_from_object.begin(), poses[i]->T_camera_from_object.end(),
+                view.T_camera_from_object.begin());
+      view.scale = float(poses[i]->scale);
+      view.K = crop->intrinsics;
+      batch.push_back({i, view, std::move(crop->labels)});
+    }
     if (batch.size() == kViewsPerBatch) flush();
   }
   if (!batch.empty()) flush();

@@ -6,9 +6,10 @@ add_library(copvk_hit STATIC
   hand_topology.cpp
   load_bundle.cpp
   published_timelines.cpp
-  grasp_timeline.cpp)
+  grasp_timeline.cpp
+  frame_crop.cpp)
 add_library(copvk::hit ALIAS copvk_hit)
 target_include_directories(copvk_hit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Eigen3 REQUIRED NO_MODULE)
-target_link_libraries(copvk_hit PUBLIC copvk::io nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)
+target_link_libraries(copvk_hit PUBLIC copvk::io copvk::optim nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)
 target_compile_options(copvk_hit PRIVATE -Wall -Wextra)

@@ -46,6 +46,11 @@ std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
   return static_cast<std::uint32_t>((a + b - 1) / b);
 }
 
+// The squared distance beyond which a face's probability falls under kCutoffProbability.
+float cutoff_distance(float sigma_px) {
+  return sigma_px * std::log((1.0f - kCutoffProbability) / kCutoffProbability);
+}
+
 }  // namespace
 
 struct SilhouetteRenderer::Impl {
@@ -83,7 +88,7 @@ struct SilhouetteRenderer::Impl {
         tiles_y(div_up(s.height, tile.h)),
         k_split(
             std::max<std::uint32_t>(1, div_up(std::uint64_t(tiles_x) * tiles_y, kMaxTileRowsWork))),
-        d_max(s.sigma_px * std::log((1.0f - kCutoffProbability) / kCutoffProbability)),
+        d_max(cutoff_distance(s.sigma_px)),
         topology(build_vertex_incidence(f, nv, kMaxIncidencePiece)),
         n_pieces(static_cast<std::uint32_t>(topology.pieces.size())),
         spec({c.limits().subgroup_size * tiles_per_wg, tile.w, tile.h, tiles_per_wg, nv, nf,
@@ -516,6 +521,12 @@ SilhouetteRenderer::~SilhouetteRenderer() = default;
 std::uint32_t SilhouetteRenderer::vertex_count() const { return impl_->nv; }
 std::uint32_t SilhouetteRenderer::face_count() const { return impl_->nf; }
 const RenderSettings& SilhouetteRenderer::settings() const { return impl_->settings; }
+
+void SilhouetteRenderer::set_sigma(float sigma_px) {
+  if (!(std::isfinite(sigma_px) && sigma_px > 0)) fail_input("sigma must be a positive number");
+  impl_->settings.sigma_px = sigma_px;
+  impl_->d_max = cutoff_distance(sigma_px);
+}
 const RenderStats& SilhouetteRenderer::stats() const { return impl_->stats; }
 
 std::vector<float> SilhouetteRenderer::render(std::span<const View> views) {

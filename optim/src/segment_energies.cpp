@@ -169,6 +169,8 @@ void SegmentEnergies::set_segment(SegmentFrames frames) { impl_->set_segment(std
 
 std::uint32_t SegmentEnergies::frames() const { return impl_->segment.frames; }
 
+void SegmentEnergies::set_sigma(float sigma_px) { impl_->renderer.set_sigma(sigma_px); }
+
 std::vector<double> SegmentEnergies::ious(std::span<const std::array<float, 16>> poses,
                                           std::span<const float> scales) {
   return impl_->ious(poses, scales);

@@ -54,6 +54,9 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
       if (!runs[k].diverged) active.push_back(k);
     if (active.empty()) break;
     batch(runs, active, poses, scales);
+    const double along = settings.iterations > 1 ? double(step) / (settings.iterations - 1) : 1;
+    energies.set_sigma(
+        float(settings.sigma_start * std::pow(settings.sigma_end / settings.sigma_start, along)));
     const SegmentEvaluation e = energies.evaluate(poses, scales, settings.weights);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < active.size(); ++a) {
@@ -78,6 +81,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
   std::vector<std::size_t> all(runs.size());
   for (std::size_t k = 0; k < runs.size(); ++k) all[k] = k;
   batch(runs, all, poses, scales);
+  energies.set_sigma(settings.sigma_end);
   const SegmentEvaluation e = energies.evaluate(poses, scales, settings.weights);
   const std::vector<double> ious = energies.ious(poses, scales);
   std::vector<SolvedStart> out;

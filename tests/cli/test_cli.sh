@@ -109,6 +109,22 @@ echo '{"copvk_poses": 1, "frames": [' >"$dir/bad.json"
 run 2 "$dir/bad.json: not valid JSON" eval "$dir/bad.json" "$dir/synth"
 run 2 "expected a run's output directory or its poses.json" eval "$dir/none" "$dir/synth"
 run 2 "expected pairs of OUT HIT_DIR; $dir/run has no bundle" eval "$dir/run" "$dir/synth" "$dir/run"
+# priors: a generated bundle's stable grasp clusters into priors that read back; bundles
+# without ground truth or without a stable segment are named (tests/test_grasp_priors.cpp
+# checks the clustering itself).
+run 0 "mug .*: [0-9]* samples from 1 bundles, 3 clusters (sizes" priors "$dir/synth" -o "$dir/priors.json" --k 3
+grep -q "wrote $dir/priors.json: 1 (category, hand) groups" "$dir/out" || fail "priors summary: $(cat "$dir/out")"
+grep -q '"copvk_priors": 1' "$dir/priors.json" || fail "priors.json lacks copvk_priors"
+run 2 "$dir/numpy-bundle: no ground_truth.T_world_from_object" priors "$dir/numpy-bundle" -o "$dir/p2.json"
+cp -r "$dir/synth" "$dir/nostable"
+"$python" -c "
+import json, sys
+f = sys.argv[1]
+doc = json.load(open(f))
+doc['segments'] = doc['segments'][:1]
+json.dump(doc, open(f, 'w'))" "$dir/nostable/hit.json"
+run 2 "$dir/nostable: no stable segment" priors "$dir/synth" "$dir/nostable" -o "$dir/p2.json"
+[ ! -e "$dir/p2.json" ] || fail "a failed priors run wrote its output"
 interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))

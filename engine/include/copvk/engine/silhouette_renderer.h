@@ -92,6 +92,9 @@ class SilhouetteRenderer {
   std::uint32_t vertex_count() const;
   std::uint32_t face_count() const;
   const RenderSettings& settings() const;
+  // The blur (px^2) of later calls, for an optimiser's coarse-to-fine schedule. Throws
+  // copvk::Error unless positive and finite.
+  void set_sigma(float sigma_px);
 
   // Silhouettes S, B x height x width, row-major.
   std::vector<float> render(std::span<const View> views);

@@ -59,6 +59,8 @@ class SegmentEnergies {
   // Checks and uploads the segment; the targets are packed once here for all evaluations.
   void set_segment(SegmentFrames frames);
   std::uint32_t frames() const;  // T of the segment set, 0 before
+  // The soft silhouette's blur (px^2) of later evaluations.
+  void set_sigma(float sigma_px);
   // `poses`: K x T T_frame_from_object, row-major, (k, t) at k T + t; `scales`: K.
   SegmentEvaluation evaluate(std::span<const std::array<float, 16>> poses,
                              std::span<const float> scales, const SegmentWeights& weights = {});

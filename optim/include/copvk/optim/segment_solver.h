@@ -27,6 +27,11 @@ struct SolverSettings {
   int iterations = 200;
   AdamSettings adam;
   SegmentWeights weights;
+  // Coarse to fine: the soft silhouette's blur (px^2) falls geometrically from sigma_start at
+  // the first step to sigma_end at the last. A wide blur reaches far but biases the fit: where
+  // front and back faces meet at the contour, their halos add up outside the object but not
+  // inside, so a wide blur shrinks the fitted silhouette (the object sits too far away).
+  float sigma_start = 1.64f, sigma_end = 1.64f;
 };
 
 struct SolvedStart {

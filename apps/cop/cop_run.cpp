@@ -1,0 +1,169 @@
+#include "cop/cop_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "cop/initialisations.h"
+#include "copvk/engine/error.h"
+#include "copvk/optim/mesh_normals.h"
+#include "io/triangle_mesh.h"
+
+namespace copvk::cop {
+namespace {
+
+struct ObjectModel {
+  ObjectMesh mesh;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // of the bounding box, metres
+};
+
+ObjectModel object_model(const hit::Bundle& b) {
+  const io::TriangleMesh mesh = io::load_mesh(b.object.mesh);
+  ObjectModel o;
+  o.mesh.vertices = mesh.vertices;
+  for (float& v : o.mesh.vertices) v = float(v * b.object.metres_per_unit);
+  o.mesh.faces = mesh.faces;
+  o.mesh.normals = angle_weighted_normals(o.mesh.vertices, o.mesh.faces);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
+  for (std::size_t i = 0; i < o.mesh.vertices.size(); i += 3) {
+    const Eigen::Vector3d p(o.mesh.vertices[i], o.mesh.vertices[i + 1], o.mesh.vertices[i + 2]);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  o.centre = (lo + hi) / 2;
+  return o;
+}
+
+bool propagates(Method m) { return m == Method::Cop; }
+
+SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool scale) {
+  SolverSettings s;
+  const float per_256 = float(c.render_size * c.render_size) / (256.0f * 256.0f);
+  s.sigma_start = c.sigma_start_256 * per_256;
+  s.sigma_end = c.sigma_end_256 * per_256;
+  s.iterations = c.iterations;
+  s.adam.learning_rate = c.learning_rate;
+  s.optimise_scale = scale;
+  const bool hand = type != hit::SegmentType::Static;
+  s.layout = !hand || c.method == Method::Rigid ? PoseLayout::Shared : PoseLayout::PerFrame;
+  GeometryTerms& g = s.weights.geometry;
+  g.stable_grasp =
+      hand && c.method != Method::Dynamic && (type == hit::SegmentType::Stable || c.unstable_sg);
+  g.push = g.pull = hand;
+  g.stable_grasp_weight = c.lambda_sg;
+  g.physical_weight = c.lambda_phys;
+  return s;
+}
+
+// The best start that did not diverge, and why.
+std::size_t choose(const SolvedSegment& s, Select select, std::string& reason) {
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < s.starts.size(); ++i) {
+    if (s.starts[i].diverged) continue;
+    const bool better = !best || (select == Select::Iou ? s.starts[i].iou > s.starts[*best].iou
+                                                        : s.starts[i].mask < s.starts[*best].mask);
+    if (better) best = i;
+  }
+  if (!best) throw Error(ErrorKind::Numerical, "every initialisation diverged");
+  char text[96];
+  if (select == Select::Iou)
+    std::snprintf(text, sizeof text, "highest mean IoU (%.3f)", s.starts[*best].iou);
+  else
+    std::snprintf(text, sizeof text, "lowest E_mask (%.4g)", s.starts[*best].mask);
+  reason = text;
+  return *best;
+}
+
+std::string describe(const hit::Segment& s, std::size_t index) {
+  return "segment " + std::to_string(index) + " (" + hit::segment_type_name(s.type) + " " +
+         std::to_string(s.first) + "-" + std::to_string(s.last) + ")";
+}
+
+}  // namespace
+
+std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Order order) {
+  const std::size_t N = b.segments.size();
+  std::vector<std::size_t> out;
+  if (!propagates(method) || order == Order::Forward) {
+    for (std::size_t i = 0; i < N; ++i) out.push_back(i);
+    return out;
+  }
+  std::size_t start = 0, longest = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto& s = b.segments[i];
+    const std::size_t length = s.last_index - s.first_index + 1;
+    if (s.type == hit::SegmentType::Static && length > longest) {
+      longest = length;
+      start = i;
+    }
+  }
+  for (std::size_t i = start + 1; i-- > 0;) out.push_back(i);
+  for (std::size_t i = 1; i < N; ++i) out.push_back(i);
+  for (std::size_t i = N - 1; i-- > start;) out.push_back(i);
+  return out;
+}
+
+CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSettings& c,
+                  const std::function<void(const CopProgress&)>& on_step) {
+  if (c.frames == 0 || c.frames > GeometryEnergies::kMaxFrames)
+    fail_input("--frames " + std::to_string(c.frames) + ": expected 1 to " +
+               std::to_string(GeometryEnergies::kMaxFrames) + " frames per segment");
+  const ObjectModel object = object_model(b);
+  RenderSettings render;
+  render.width = render.height = std::uint32_t(c.render_size);
+  const float per_256 = float(c.render_size * c.render_size) / (256.0f * 256.0f);
+  render.sigma_px = c.sigma_start_256 * per_256;
+  SegmentEnergies energies(context, object.mesh, render);
+
+  CopResult result;
+  result.scale_optimised =
+      c.scale == ScaleMode::Optimise ||
+      (c.scale == ScaleMode::Auto && !(b.ground_truth && !b.ground_truth->object_mesh));
+  result.visits = visiting_order(b, c.method, c.order);
+  result.segments.resize(b.segments.size());
+  for (std::size_t i = 0; i < b.segments.size(); ++i)
+    result.segments[i].input = segment_input(b, b.segments[i], c.frames, c.render_size);
+
+  std::optional<std::size_t> previous;
+  for (std::size_t v = 0; v < result.visits.size(); ++v) {
+    const std::size_t si = result.visits[v];
+    const hit::Segment& seg = b.segments[si];
+    SolvedSegment& solved = result.segments[si];
+    std::vector<SegmentStart> starts;
+    if (solved.visits == 0) {
+      if (seg.type == hit::SegmentType::Static)
+        starts = static_starts(b, solved.input, object.centre, 1.0);
+      else if (seg.type == hit::SegmentType::Stable)
+        starts =
+            stable_starts(c.priors, b.object.category, *seg.hand, solved.input, object.centre, 1.0);
+      else
+        starts = unstable_starts(1.0);
+    }
+    if (previous && propagates(c.method)) {
+      const SolvedSegment& from = result.segments[*previous];
+      const SolvedStart& best = from.starts[from.chosen];
+      starts.push_back(
+          propagated_start(b, *previous, from.input, best.poses, best.scale, si, solved.input));
+    }
+    const auto begin = std::chrono::steady_clock::now();
+    energies.set_segment(solved.input.energies);
+    const SolverSettings settings = solver_settings(c, seg.type, result.scale_optimised);
+    const auto ran = solve_segment(energies, starts, settings, [&](int step, double best) {
+      if (on_step)
+        on_step({v + 1, result.visits.size(), si, step, c.iterations, starts.size(), best});
+    });
+    solved.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    solved.starts.insert(solved.starts.end(), ran.begin(), ran.end());
+    ++solved.visits;
+    try {
+      solved.chosen = choose(solved, c.select, solved.reason);
+    } catch (const Error& e) {
+      throw Error(ErrorKind::Numerical, describe(seg, si) + ": " + e.what());
+    }
+    previous = si;
+  }
+  return result;
+}
+
+}  // namespace copvk::cop

@@ -1,0 +1,82 @@
+#pragma once
+// COP along a whole timeline (paper section 4, SPEC.md): each segment solved with its type's
+// parameters, energies and initialisations, all initialisations in one batch, and the best
+// pose propagated into the next segment in the authors' visiting order; and the baselines the
+// paper compares with, on the same initialisations.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cop/grasp_priors_file.h"
+#include "cop/segment_input.h"
+#include "copvk/engine/context.h"
+#include "copvk/optim/segment_solver.h"
+#include "hit/bundle.h"
+
+namespace copvk::cop {
+
+enum class Method {
+  Cop,        // E_SG in stable grasps, propagation
+  CopNoProp,  // the same without propagation
+  Dynamic,    // per-frame poses without E_SG (lambda_1 = 0)
+  Rigid,      // one T_hand_from_object per hand segment
+};
+enum class Select { Iou, Mask };  // the best initialisation: highest mean IoU, lowest E_mask
+enum class Order { Circle, Forward };
+enum class ScaleMode { Auto, Optimise, Fixed };
+
+struct CopSettings {
+  Method method = Method::Cop;
+  int iterations = 200;
+  double learning_rate = 1e-2;
+  std::size_t frames = 30;  // sampled per segment
+  float lambda_sg = 1, lambda_phys = 1;
+  Select select = Select::Iou;
+  Order order = Order::Circle;
+  bool unstable_sg = false;  // E_SG in unstable segments too (the released code's behaviour)
+  int render_size = 256;
+  // The soft silhouette's blur in px^2 at R = 256, scaled by (R / 256)^2 so that it is the
+  // same fraction of the crop at any R: from SPEC.md's 1.64 at the first step down to
+  // sigma_end at the last (SegmentSolver's coarse-to-fine schedule).
+  float sigma_start_256 = 1.64f, sigma_end_256 = 0.1f;
+  // Auto: held at 1 where the bundle's ground truth says object.mesh is the instance itself
+  // (ground truth without ground_truth.object_mesh), optimised otherwise.
+  ScaleMode scale = ScaleMode::Auto;
+  const GraspPriors* priors = nullptr;
+};
+
+struct SolvedSegment {
+  SegmentInput input;
+  std::vector<SolvedStart> starts;  // every visit's, in the order they ran
+  std::size_t chosen = 0;           // into starts
+  std::string reason;
+  std::size_t visits = 0;
+  double seconds = 0;
+};
+
+struct CopProgress {
+  std::size_t visit = 0, visits = 0, segment = 0;
+  int step = 0, steps = 0;
+  std::size_t starts = 0;
+  double best_total = 0;
+};
+
+struct CopResult {
+  std::vector<SolvedSegment> segments;
+  std::vector<std::size_t> visits;  // segment indices in the order solved
+  bool scale_optimised = true;
+};
+
+// The segments in the order they are solved: Circle starts at the longest static segment (the
+// first segment where there is none), sweeps back to the first, forward to the last and back
+// to the start ([S, U, G] -> 0 1 2 1 0); Forward is 0 .. N-1. Methods without propagation
+// visit each segment once, in order.
+std::vector<std::size_t> visiting_order(const hit::Bundle& bundle, Method method, Order order);
+
+// Throws copvk::Error (InvalidInput) for a segment without usable frames, (Numerical) when
+// every initialisation of a segment diverges. `on_step` is called after each optimiser step.
+CopResult run_cop(const Context& context, const hit::Bundle& bundle, const CopSettings& settings,
+                  const std::function<void(const CopProgress&)>& on_step = {});
+
+}  // namespace copvk::cop

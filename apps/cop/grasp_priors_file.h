@@ -1,0 +1,41 @@
+#pragma once
+// The stable-grasp priors file (docs/format.md, "Stable-grasp priors"): per object category and
+// hand side, object-in-hand poses T_hand_from_object clustered from ground truth.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "copvk/optim/grasp_priors.h"
+
+namespace copvk::cop {
+
+struct GraspPriorSet {
+  std::string category;
+  std::string hand;               // "left" or "right"
+  std::size_t samples = 0;        // poses clustered; the poses' members add up to it
+  std::vector<GraspPrior> poses;  // largest cluster first
+};
+
+struct GraspPriors {
+  std::string hand_frame;  // what the hand frame of T_hand_from_object is, in words
+  std::vector<GraspPriorSet> sets;
+  std::vector<std::string> warnings;  // members the reader does not know
+};
+
+nlohmann::json grasp_priors_json(const GraspPriors& priors);
+
+// Writes the file atomically. Throws copvk::Error naming the file on failure.
+void write_grasp_priors(const std::filesystem::path& file, const GraspPriors& priors);
+
+// Reads and checks the file. Throws copvk::Error (InvalidInput) listing every problem, each
+// naming the file, the JSON path and what was expected.
+GraspPriors read_grasp_priors(const std::filesystem::path& file);
+
+// The poses for (category, hand), or nullopt where the priors have none.
+std::optional<std::vector<GraspPrior>> find_grasp_priors(const GraspPriors& priors,
+                                                         const std::string& category,
+                                                         const std::string& hand);
+
+}  // namespace copvk::cop

@@ -1,0 +1,160 @@
+#include "cop/run_outputs.h"
+
+#include <map>
+
+#include "copvk/engine/depth_rasterizer.h"
+#include "hit/eigen_pose.h"
+#include "io/image_io.h"
+#include "io/triangle_mesh.h"
+#include "results/overlay.h"
+#include "results/scene_glb.h"
+
+namespace copvk::cop {
+namespace {
+
+constexpr double kFramesPerSecond = 30;
+
+std::vector<std::uint32_t> flat_faces(const hit::HandTopology& t) {
+  std::vector<std::uint32_t> out;
+  for (const auto& f : t.faces) out.insert(out.end(), f.begin(), f.end());
+  return out;
+}
+
+std::vector<float> object_metres(const hit::Bundle& b, std::vector<std::uint32_t>& faces) {
+  const io::TriangleMesh mesh = io::load_mesh(b.object.mesh);
+  faces = mesh.faces;
+  std::vector<float> v = mesh.vertices;
+  for (float& x : v) x = float(x * b.object.metres_per_unit);
+  return v;
+}
+
+std::map<std::int64_t, std::size_t> frame_indices(const hit::Bundle& b) {
+  std::map<std::int64_t, std::size_t> out;
+  for (std::size_t i = 0; i < b.frames.size(); ++i) out[b.frames[i].number] = i;
+  return out;
+}
+
+}  // namespace
+
+std::vector<results::PoseSample> pose_samples(const CopResult& r) {
+  std::vector<results::PoseSample> out;
+  for (std::size_t si = 0; si < r.segments.size(); ++si) {
+    const SolvedSegment& s = r.segments[si];
+    const SolvedStart& best = s.starts[s.chosen];
+    for (std::size_t t = 0; t < s.input.frames.size(); ++t)
+      out.push_back({s.input.frames[t], si,
+                     hit::matrix4(s.input.camera_from_frame[t] * best.poses[t]), best.scale});
+  }
+  return out;
+}
+
+std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const CopResult& r) {
+  std::vector<results::SegmentReport> out;
+  for (std::size_t si = 0; si < r.segments.size(); ++si) {
+    const hit::Segment& seg = b.segments[si];
+    const SolvedSegment& s = r.segments[si];
+    results::SegmentReport rep;
+    rep.type = hit::segment_type_name(seg.type);
+    rep.first = seg.first;
+    rep.last = seg.last;
+    rep.hand = seg.hand;
+    for (std::size_t i : s.input.frames) rep.frames_used.push_back(b.frames[i].number);
+    for (const SolvedStart& st : s.starts)
+      rep.initialisations.push_back({st.diverged ? st.source + " (diverged)" : st.source, st.mask,
+                                     st.stable_grasp, st.push, st.pull, st.total, st.iou});
+    rep.chosen = s.chosen;
+    rep.reason = s.reason;
+    out.push_back(rep);
+  }
+  return out;
+}
+
+void write_overlays(const Context& context, const hit::Bundle& b,
+                    const std::vector<results::FramePose>& poses,
+                    const std::filesystem::path& directory) {
+  std::vector<std::uint32_t> object_faces;
+  const std::vector<float> object = object_metres(b, object_faces);
+  const auto index = frame_indices(b);
+  std::map<std::pair<int, int>, std::unique_ptr<DepthRasterizer>> rasterizers;
+  for (const results::FramePose& p : poses) {
+    const std::size_t i = index.at(p.frame);
+    const hit::Frame& fr = b.frames[i];
+    const int w = fr.camera.width, h = fr.camera.height;
+    auto& raster = rasterizers[{w, h}];
+    if (!raster) raster = std::make_unique<DepthRasterizer>(context, w, h);
+    // The object posed in the camera frame, then every hand seen in this frame.
+    const Eigen::Isometry3d camera_from_object = hit::isometry(p.T_camera_from_object);
+    std::vector<float> vertices;
+    std::vector<std::uint32_t> faces = object_faces;
+    for (std::size_t v = 0; v < object.size(); v += 3) {
+      const Eigen::Vector3d q =
+          camera_from_object * (p.scale * Eigen::Vector3d(object[v], object[v + 1], object[v + 2]));
+      vertices.insert(vertices.end(), {float(q.x()), float(q.y()), float(q.z())});
+    }
+    for (const auto& [side, hand] : b.hands) {
+      if (!hand.T_camera_from_hand[i]) continue;
+      const auto base = std::uint32_t(vertices.size() / 3);
+      const float* first = &hand.vertices[i * hand.vertex_count * 3];
+      vertices.insert(vertices.end(), first, first + hand.vertex_count * 3);
+      for (std::uint32_t f : flat_faces(hand.topology)) faces.push_back(base + f);
+    }
+    const Intrinsics K{float(fr.camera.fx), float(fr.camera.fy), float(fr.camera.cx + 0.5),
+                       float(fr.camera.cy + 0.5)};
+    const DepthImage depth = raster->render(vertices, faces, K);
+    std::vector<float> object_px(depth.face.size(), 0.0f), hand_px(depth.face.size(), 0.0f);
+    const std::size_t object_triangles = object_faces.size() / 3;
+    for (std::size_t q = 0; q < depth.face.size(); ++q) {
+      if (depth.face[q] == DepthImage::kNoFace) continue;
+      (depth.face[q] < object_triangles ? object_px : hand_px)[q] = 1.0f;
+    }
+    std::optional<io::Image> image;
+    std::vector<std::uint8_t> mask;
+    if (fr.image)
+      image = io::read_image(*fr.image);
+    else
+      mask = io::mask_pixels(io::read_image(fr.object_mask));
+    results::write_overlay(directory / (std::to_string(p.frame) + ".png"), w, h,
+                           results::overlay_rgb(image, mask, w, h, object_px, hand_px));
+  }
+}
+
+void write_scene(const hit::Bundle& b, const std::vector<results::FramePose>& poses,
+                 const std::filesystem::path& file) {
+  results::SceneMesh object;
+  object.vertices = object_metres(b, object.faces);
+  const auto index = frame_indices(b);
+  // One hand mesh topology for the scene: the first hand segment's; frames of a hand whose
+  // faces differ (the other side, wound the other way) show no hand.
+  const hit::HandTrack* shown = nullptr;
+  for (const hit::Segment& s : b.segments)
+    if (s.hand && !shown) shown = &b.hands.at(*s.hand);
+  const std::vector<std::uint32_t> hand_faces =
+      shown ? flat_faces(shown->topology) : std::vector<std::uint32_t>{};
+  std::vector<results::SceneFrame> frames;
+  const std::int64_t first = poses.empty() ? 0 : poses.front().frame;
+  for (const results::FramePose& p : poses) {
+    results::SceneFrame f;
+    f.time_s = double(p.frame - first) / kFramesPerSecond;
+    f.T_world_from_object = p.T_world_from_object;
+    f.scale = p.scale;
+    const std::size_t i = index.at(p.frame);
+    const hit::Segment& seg = b.segments[p.segment];
+    if (seg.hand && shown) {
+      const hit::HandTrack& hand = b.hands.at(*seg.hand);
+      if (hand.T_camera_from_hand[i] && flat_faces(hand.topology) == hand_faces) {
+        const Eigen::Isometry3d world_from_camera =
+            b.frames[i].T_world_from_camera ? hit::isometry(*b.frames[i].T_world_from_camera)
+                                            : Eigen::Isometry3d::Identity();
+        for (std::size_t v = 0; v < hand.vertex_count; ++v) {
+          const float* q = &hand.vertices[(i * hand.vertex_count + v) * 3];
+          const Eigen::Vector3d w = world_from_camera * Eigen::Vector3d(q[0], q[1], q[2]);
+          f.hand_vertices.insert(f.hand_vertices.end(), {float(w.x()), float(w.y()), float(w.z())});
+        }
+      }
+    }
+    frames.push_back(std::move(f));
+  }
+  results::write_scene_glb(file, object, hand_faces, frames);
+}
+
+}  // namespace copvk::cop

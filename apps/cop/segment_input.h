@@ -1,0 +1,38 @@
+#pragma once
+// What one timeline segment gives the optimiser: its sampled frames (SPEC.md: 30 sampled
+// linearly over the frames with an object mask and, in hand segments, the hand), their crops,
+// the cameras into the segment's frame (world for static segments, hand for hand segments) and
+// the hand's contact vertices in that frame.
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <vector>
+
+#include "copvk/optim/segment_energies.h"
+#include "hit/bundle.h"
+
+namespace copvk::cop {
+
+struct SegmentInput {
+  std::vector<std::size_t> frames;                   // T bundle frame indices, increasing
+  std::vector<Eigen::Isometry3d> camera_from_frame;  // T
+  std::vector<Eigen::Vector2d> mask_centroids;       // T, image pixels
+  SegmentFrames energies;                            // for SegmentEnergies::set_segment
+};
+
+// The segment's frames with an object mask and, for hand segments, a detection of the hand.
+std::vector<std::size_t> valid_frames(const hit::Bundle& bundle, const hit::Segment& segment);
+
+// `count` of `valid` spread linearly from the first to the last (all when there are fewer).
+std::vector<std::size_t> sample_frames(const std::vector<std::size_t>& valid, std::size_t count);
+
+// Throws copvk::Error (InvalidInput) when the segment has no valid frame.
+SegmentInput segment_input(const hit::Bundle& bundle, const hit::Segment& segment,
+                           std::size_t count, int render_size);
+
+// The bundle's T_camera_from_frame at frame i for a segment of this type and hand, where known:
+// the inverse camera pose for static segments, T_camera_from_hand for hand segments.
+std::optional<Eigen::Isometry3d> camera_from_segment_frame(const hit::Bundle& bundle,
+                                                           const hit::Segment& segment,
+                                                           std::size_t i);
+
+}  // namespace copvk::cop
