@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on a generated sample: installs what is needed, builds, generates a synthetic
 # hand interaction timeline with ground truth (out/demo/sample_hit, docs/synthetic.md),
-# validates it, and prints the renderer's benchmark line.
+# reconstructs the object along it with COP (out/demo/cop), evaluates the result against the
+# ground truth and prints where the overlays and the glTF scene are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -10,7 +11,10 @@ copvk=build/apps/copvk/copvk
 $copvk devices
 rm -rf out/demo/sample_hit
 mkdir -p out/demo
-$copvk synth -o out/demo/sample_hit --seed 1 --frames 150 --category mug
+$copvk synth -o out/demo/sample_hit --seed 1 --frames 60 --category mug --scale 0.5
 $copvk validate out/demo/sample_hit
-echo "frames: out/demo/sample_hit/images/, masks: out/demo/sample_hit/masks/, ground truth: out/demo/sample_hit/gt_*"
-$copvk bench render --mesh assets/sample_mug.obj --size 256 --batch 64 --repeat 1
+# Lighter than SPEC.md's 30 frames x 200 steps at 256 x 256, so that two CPU cores finish in
+# about a minute; docs/benchmarks.md has the full setting's figures.
+$copvk run out/demo/sample_hit -o out/demo/cop --frames 8 --iters 100 --render-size 128
+$copvk eval out/demo/cop out/demo/sample_hit --json out/demo/cop/eval.json
+echo "overlays: out/demo/cop/overlays/, glTF scene: out/demo/cop/scene.glb, metrics: out/demo/cop/eval.json"

@@ -125,6 +125,20 @@ doc['segments'] = doc['segments'][:1]
 json.dump(doc, open(f, 'w'))" "$dir/nostable/hit.json"
 run 2 "$dir/nostable: no stable segment" priors "$dir/synth" "$dir/nostable" -o "$dir/p2.json"
 [ ! -e "$dir/p2.json" ] || fail "a failed priors run wrote its output"
+# run: a short COP run fills its output directory, eval reads it; bad options and bundles are
+# refused before anything is written; an interrupted run leaves no DONE.
+run 0 "wrote $dir/cop: poses.json" run "$dir/synth" -o "$dir/cop" --iters 3 --frames 3 --render-size 64 --progress none
+for f in poses.json segments.json run.json scene.glb; do
+  [ -s "$dir/cop/$f" ] || fail "run did not write $f"
+done
+[ -e "$dir/cop/DONE" ] || fail "run did not write DONE"
+[ "$(ls "$dir/cop/overlays" | wc -l)" -eq 30 ] || fail "expected 30 overlays, got $(ls "$dir/cop/overlays" | wc -l)"
+run 0 "summary (segments)" eval "$dir/cop" "$dir/synth"
+run 2 "--method \"best\": expected cop, cop-noprop, dynamic, rigid" run "$dir/synth" -o "$dir/cop2" --method best
+run 2 "$dir/none: does not exist" run "$dir/none" -o "$dir/cop3"
+[ ! -e "$dir/cop3" ] || fail "a refused run created its output directory"
+interrupt_after 4 run "$dir/synth" -o "$dir/cop4" --iters 100000 --progress none
+[ ! -e "$dir/cop4/DONE" ] || fail "an interrupted run wrote DONE"
 interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))

@@ -1,0 +1,170 @@
+// COP along a timeline: the visiting order, frame sampling, the static translation from mask
+// rays, propagation between segment frames, and whole runs on generated bundles.
+#include <catch2/catch.hpp>
+
+#include <numbers>
+
+#include "cop/cop_run.h"
+#include "cop/initialisations.h"
+#include "cop/run_outputs.h"
+#include "cop/segment_input.h"
+#include "eval/run_metrics.h"
+#include "hit/eigen_pose.h"
+#include "results/poses_file.h"
+#include "support/files.h"
+#include "support/test_context.h"
+#include "synth/generator.h"
+
+using namespace copvk;
+using hit::SegmentType;
+
+namespace {
+
+hit::Bundle timeline_of(const std::vector<SegmentType>& types) {
+  hit::Bundle b;
+  std::size_t at = 0;
+  for (SegmentType t : types) {
+    hit::Segment s;
+    s.type = t;
+    s.first_index = at;
+    s.last_index = at + 9;
+    at += 10;
+    b.segments.push_back(s);
+  }
+  return b;
+}
+
+hit::Bundle generated(const test::TempDir& tmp, const std::string& timeline, std::uint64_t seed) {
+  synth::SynthOptions o;
+  o.output = tmp / "hit";
+  o.seed = seed;
+  o.timeline = timeline;
+  o.frames = 24;
+  o.noise = synth::NoiseLevel::None;
+  o.image_scale = 0.5;
+  synth::generate_bundle(test::context(), o, [](std::size_t, std::size_t) {});
+  return hit::load_bundle(tmp / "hit");
+}
+
+Eigen::Isometry3d truth_in_camera(const hit::Bundle& b, std::size_t i) {
+  return hit::isometry(*b.ground_truth->T_world_from_camera[i]).inverse() *
+         hit::isometry(*b.ground_truth->T_world_from_object[i]);
+}
+
+}  // namespace
+
+TEST_CASE("COP visits segments in the authors' circle order", "[cop]") {
+  using V = std::vector<std::size_t>;
+  const auto S = SegmentType::Static, U = SegmentType::Unstable, G = SegmentType::Stable;
+  CHECK(cop::visiting_order(timeline_of({S, U, G}), cop::Method::Cop, cop::Order::Circle) ==
+        V{0, 1, 2, 1, 0});
+  // The longest static segment first (the second here), back to the first, forward, back.
+  hit::Bundle b = timeline_of({S, U, S, U, G});
+  b.segments[2].last_index += 5;
+  CHECK(cop::visiting_order(b, cop::Method::Cop, cop::Order::Circle) ==
+        V{2, 1, 0, 1, 2, 3, 4, 3, 2});
+  CHECK(cop::visiting_order(b, cop::Method::Cop, cop::Order::Forward) == V{0, 1, 2, 3, 4});
+  CHECK(cop::visiting_order(b, cop::Method::Dynamic, cop::Order::Circle) == V{0, 1, 2, 3, 4});
+  CHECK(cop::visiting_order(timeline_of({G}), cop::Method::Cop, cop::Order::Circle) == V{0});
+}
+
+TEST_CASE("COP samples a segment's valid frames linearly", "[cop]") {
+  std::vector<std::size_t> valid;
+  for (std::size_t i = 10; i < 110; ++i) valid.push_back(i);
+  const auto picked = cop::sample_frames(valid, 30);
+  REQUIRE(picked.size() == 30);
+  CHECK(picked.front() == 10);
+  CHECK(picked.back() == 109);
+  CHECK(std::is_sorted(picked.begin(), picked.end()));
+  CHECK(std::adjacent_find(picked.begin(), picked.end()) == picked.end());
+  CHECK(cop::sample_frames({3, 5, 8}, 30) == std::vector<std::size_t>{3, 5, 8});
+  CHECK(cop::sample_frames(valid, 1) == std::vector<std::size_t>{10});
+}
+
+TEST_CASE("COP's static translation: where the mask rays meet, else 0.5 m along them", "[cop]") {
+  const Eigen::Vector3d point(0.1, -0.2, 0.3);
+  hit::Bundle b;
+  cop::SegmentInput in;
+  for (int i = 0; i < 4; ++i) {
+    hit::Frame f;
+    f.camera = {640, 480, 500, 500, 320, 240};
+    // Cameras 0.6 m from the point, looking at it from different sides.
+    const Eigen::Vector3d centre =
+        point + 0.6 * Eigen::Vector3d(std::sin(0.4 * i), 0.2, -std::cos(0.4 * i)).normalized();
+    Eigen::Matrix3d R;  // camera axes in the world: z towards the point
+    R.col(2) = (point - centre).normalized();
+    R.col(0) = R.col(2).cross(Eigen::Vector3d::UnitY()).normalized();
+    R.col(1) = R.col(2).cross(R.col(0));
+    Eigen::Isometry3d W = Eigen::Isometry3d::Identity();
+    W.linear() = R;
+    W.translation() = centre;
+    f.T_world_from_camera = hit::matrix4(W);
+    b.frames.push_back(f);
+    const Eigen::Vector3d c = W.inverse() * (point + Eigen::Vector3d(0.002 * i, 0, 0));
+    in.frames.push_back(std::size_t(i));
+    in.mask_centroids.emplace_back(500 * c.x() / c.z() + 320, 500 * c.y() / c.z() + 240);
+  }
+  CHECK((cop::triangulate_mask_rays(b, in) - point).norm() < 0.01);
+
+  // One camera moved sideways by a millimetre: parallel rays, the fallback.
+  for (std::size_t i = 1; i < 4; ++i) {
+    Eigen::Isometry3d W = hit::isometry(*b.frames[0].T_world_from_camera);
+    W.translation().x() += 0.001 * double(i);
+    b.frames[i].T_world_from_camera = hit::matrix4(W);
+    in.mask_centroids[i] = in.mask_centroids[0];
+  }
+  const Eigen::Vector3d fallback = cop::triangulate_mask_rays(b, in);
+  const Eigen::Isometry3d W0 = hit::isometry(*b.frames[0].T_world_from_camera);
+  CHECK(((W0.inverse() * fallback).z()) == Approx(0.5).epsilon(0.01));
+}
+
+TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
+  test::TempDir tmp;
+  const hit::Bundle b = generated(tmp, "static:8,stable:10", 3);
+  REQUIRE(b.segments.size() >= 2);  // static, the pick-up inserted, the grasp
+  REQUIRE(b.segments[1].type == SegmentType::Unstable);
+  const auto from_in = cop::segment_input(b, b.segments[0], 6, 64);
+  const auto to_in = cop::segment_input(b, b.segments[1], 6, 64);
+  // The true poses in the static segment's frame (world), as if solved perfectly.
+  std::vector<Eigen::Isometry3d> poses;
+  for (std::size_t t = 0; t < from_in.frames.size(); ++t)
+    poses.push_back(from_in.camera_from_frame[t].inverse() * truth_in_camera(b, from_in.frames[t]));
+  const SegmentStart s = cop::propagated_start(b, 0, from_in, poses, 1.3, 1, to_in);
+  CHECK(s.scale == 1.3);
+  CHECK(s.source == "propagated from segment 0 (static)");
+  // The pick-up's first sampled frame, while the object still rests where the static segment
+  // left it: the propagated pose is the true T_hand_from_object there.
+  const std::size_t f = from_in.frames.back(), g = to_in.frames.front();
+  REQUIRE(hit::isometry(*b.ground_truth->T_world_from_object[f])
+              .isApprox(hit::isometry(*b.ground_truth->T_world_from_object[g]), 1e-9));
+  const Eigen::Isometry3d expected = to_in.camera_from_frame[0].inverse() * truth_in_camera(b, g);
+  CHECK(s.T_frame_from_object.isApprox(expected, 1e-6));
+}
+
+TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop]") {
+  test::TempDir tmp;
+  const hit::Bundle b = generated(tmp, "static:12", 5);
+  cop::CopSettings settings;
+  settings.iterations = 60;
+  settings.frames = 4;
+  settings.render_size = 96;
+  std::size_t steps = 0;
+  const cop::CopResult r =
+      cop::run_cop(test::context(), b, settings, [&](const cop::CopProgress&) { ++steps; });
+  CHECK(steps == 60);
+  CHECK_FALSE(r.scale_optimised);  // ground truth without a separate instance mesh
+  REQUIRE(r.segments.size() == 1);
+  CHECK(r.segments[0].starts.size() == 10);  // the yaws; nothing to propagate from
+  const auto poses = results::complete_poses(b, cop::pose_samples(r));
+  REQUIRE(poses.size() == b.frames.size());
+  const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
+  INFO("ADD " << *m.segments[0].add_m << " m of a " << m.diameter_m << " m object, IoU "
+              << *m.segments[0].iou);
+  CHECK((*m.segments[0].add_success)[2]);
+  CHECK(*m.segments[0].iou > 0.85);
+  const auto reports = cop::segment_reports(b, r);
+  CHECK(reports[0].frames_used.size() == 4);
+  CHECK(reports[0].initialisations[reports[0].chosen].iou ==
+        Approx(r.segments[0].starts[r.segments[0].chosen].iou));
+  CHECK_THAT(reports[0].reason, Catch::Contains("highest mean IoU"));
+}
