@@ -125,8 +125,8 @@ namespace {
 
 // A zip archive as Python's zipfile writes one, members stored or raw-deflated; with `zip64`
 // the central directory gives the sizes in a zip64 extra block, as NumPy's savez does.
-std::string zip_bytes(const std::vector<std::pair<std::string, std::string>>& members, bool deflated,
-                      bool zip64) {
+std::string zip_bytes(const std::vector<std::pair<std::string, std::string>>& members,
+                      bool deflated, bool zip64) {
   std::string out, directory;
   const auto put = [](std::string& s, std::uint64_t v, int n) {
     for (int i = 0; i < n; ++i) s += static_cast<char>((v >> (8 * i)) & 0xff);

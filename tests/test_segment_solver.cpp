@@ -168,6 +168,17 @@ TEST_CASE("segment solver: a static object is found from its masks, starts batch
   CHECK_FALSE(together[0].diverged);
   CHECK(together[0].zeroed_gradients == 0);
 
+  CHECK(together[0].steps == 150);
+
+  // Dropping losers: after 20 steps only the start with the higher IoU goes on.
+  SolverSettings pruned = settings;
+  pruned.prune_after = 20;
+  pruned.keep = 1;
+  const auto kept = solve_segment(energies, std::vector{far, near}, pruned);
+  CHECK(kept[0].steps == 20);
+  CHECK(kept[1].steps == 150);
+  CHECK(kept[1].poses[0].isApprox(together[0].poses[0], 1e-5));
+
   // Batched starts do not interact: alone, the near start ends in the same place.
   const auto alone = solve_segment(energies, std::vector{near}, settings);
   CHECK(alone[0].poses[0].isApprox(together[0].poses[0], 1e-5));

@@ -41,6 +41,8 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
   const float per_256 = float(c.render_size * c.render_size) / (256.0f * 256.0f);
   s.sigma_start = c.sigma_start_256 * per_256;
   s.sigma_end = c.sigma_end_256 * per_256;
+  s.prune_after = int(c.prune_fraction * c.iterations);
+  s.keep = c.keep;
   s.iterations = c.iterations;
   s.adam.learning_rate = c.learning_rate;
   s.optimise_scale = scale;
@@ -120,6 +122,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
       c.scale == ScaleMode::Optimise ||
       (c.scale == ScaleMode::Auto && !(b.ground_truth && !b.ground_truth->object_mesh));
   result.visits = visiting_order(b, c.method, c.order);
+  result.iterations = c.iterations;
   result.segments.resize(b.segments.size());
   for (std::size_t i = 0; i < b.segments.size(); ++i)
     result.segments[i].input = segment_input(b, b.segments[i], c.frames, c.render_size);

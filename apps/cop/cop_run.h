@@ -44,6 +44,10 @@ struct CopSettings {
   // (ground truth without ground_truth.object_mesh), optimised otherwise.
   ScaleMode scale = ScaleMode::Auto;
   const GraspPriors* priors = nullptr;
+  // After this fraction of the steps only the `keep` starts with the highest mean IoU go on
+  // (keep 0: all of them run every step).
+  double prune_fraction = 0.2;
+  std::size_t keep = 3;
 };
 
 struct SolvedSegment {
@@ -66,6 +70,7 @@ struct CopResult {
   std::vector<SolvedSegment> segments;
   std::vector<std::size_t> visits;  // segment indices in the order solved
   bool scale_optimised = true;
+  int iterations = 0;  // per visit
 };
 
 // The segments in the order they are solved: Circle starts at the longest static segment (the

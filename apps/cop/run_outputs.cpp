@@ -59,9 +59,15 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
     rep.last = seg.last;
     rep.hand = seg.hand;
     for (std::size_t i : s.input.frames) rep.frames_used.push_back(b.frames[i].number);
-    for (const SolvedStart& st : s.starts)
-      rep.initialisations.push_back({st.diverged ? st.source + " (diverged)" : st.source, st.mask,
-                                     st.stable_grasp, st.push, st.pull, st.total, st.iou});
+    for (const SolvedStart& st : s.starts) {
+      std::string source = st.source;
+      if (st.diverged)
+        source += " (diverged after " + std::to_string(st.steps) + " steps)";
+      else if (st.steps < r.iterations)
+        source += " (dropped after " + std::to_string(st.steps) + " steps)";
+      rep.initialisations.push_back(
+          {source, st.mask, st.stable_grasp, st.push, st.pull, st.total, st.iou});
+    }
     rep.chosen = s.chosen;
     rep.reason = s.reason;
     out.push_back(rep);

@@ -71,7 +71,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--sigma-end", s.sigma_end_256,
                   "Blur at the last step (falls geometrically), px^2 at R = 256")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--priors", a->priors, "Stable-grasp priors file (docs/format.md)");
+  cmd->add_option("--keep", s.keep,
+                  "Initialisations kept after --prune-at of the steps (0: all run to the end)");
+  cmd->add_option("--prune-at", s.prune_fraction, "Fraction of the steps before dropping")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--priors", a->priors,
+                  "Stable-grasp priors file (docs/format.md); '' for rotations spread over SO(3)");
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
   cmd->add_option("--progress", a->progress, "auto, bar, jsonl or none");
   cmd->callback([a] {
@@ -93,11 +98,10 @@ void add_run_command(CLI::App& app) {
     results::Progress progress(results::parse_progress_mode(a->progress));
     const hit::Bundle bundle = hit::load_bundle(a->bundle);
     for (const std::string& w : bundle.warnings) std::cerr << "copvk: warning: " << w << "\n";
+    // '' asks for the SO(3) spread; the shipped file may be missing from an installed copvk.
     std::optional<cop::GraspPriors> priors;
-    if (!a->priors.empty() && fs::exists(a->priors))
+    if (!a->priors.empty() && (a->priors != COPVK_DEFAULT_PRIORS || fs::exists(a->priors)))
       priors = cop::read_grasp_priors(a->priors);
-    else if (a->priors != COPVK_DEFAULT_PRIORS)
-      fail_input(a->priors + ": no such priors file");
     settings.priors = priors ? &*priors : nullptr;
 
     ContextOptions context_options;
@@ -136,6 +140,8 @@ void add_run_command(CLI::App& app) {
                      {"render_size", settings.render_size},
                      {"sigma_start_256", settings.sigma_start_256},
                      {"sigma_end_256", settings.sigma_end_256},
+                     {"keep", settings.keep},
+                     {"prune_at", settings.prune_fraction},
                      {"priors", priors ? a->priors : "none (SO(3) spread)"}};
     for (std::size_t si = 0; si < result.segments.size(); ++si)
       info.timings_s.emplace_back("segment " + std::to_string(si), result.segments[si].seconds);

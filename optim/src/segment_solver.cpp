@@ -13,7 +13,8 @@ struct Running {
   PoseParameters params;
   Adam adam;
   Eigen::VectorXd last_valid;
-  bool diverged = false;
+  bool diverged = false, dropped = false;
+  int steps = 0;
   std::size_t zeroed = 0;
 };
 
@@ -51,8 +52,27 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
   for (int step = 0; step < settings.iterations; ++step) {
     std::vector<std::size_t> active;
     for (std::size_t k = 0; k < runs.size(); ++k)
-      if (!runs[k].diverged) active.push_back(k);
+      if (!runs[k].diverged && !runs[k].dropped) active.push_back(k);
     if (active.empty()) break;
+    if (step == settings.prune_after && settings.keep > 0 && active.size() > settings.keep) {
+      batch(runs, active, poses, scales);
+      const std::vector<double> ious = energies.ious(poses, scales);
+      std::vector<std::pair<double, std::size_t>> ranked;
+      for (std::size_t a = 0; a < active.size(); ++a) {
+        double iou = 0;
+        for (std::uint32_t t = 0; t < T; ++t) iou += ious[a * T + t];
+        ranked.emplace_back(-iou, active[a]);
+      }
+      std::sort(ranked.begin(), ranked.end());
+      active.clear();
+      for (std::size_t r = 0; r < ranked.size(); ++r) {
+        if (r < settings.keep)
+          active.push_back(ranked[r].second);
+        else
+          runs[ranked[r].second].dropped = true;
+      }
+      std::sort(active.begin(), active.end());
+    }
     batch(runs, active, poses, scales);
     const double along = settings.iterations > 1 ? double(step) / (settings.iterations - 1) : 1;
     energies.set_sigma(
@@ -67,6 +87,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
         continue;
       }
       best = std::min(best, e.total[a]);
+      ++r.steps;
       r.last_valid = r.params.values();
       const Eigen::VectorXd g = r.params.gradient(std::span(e.grad).subspan(a * T, T));
       r.zeroed += r.adam.step(r.params.values(), g);
@@ -97,6 +118,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     s.total = e.total[k];
     for (std::uint32_t t = 0; t < T; ++t) s.iou += ious[k * T + t] / T;
     s.diverged = runs[k].diverged;
+    s.steps = runs[k].steps;
     s.zeroed_gradients = runs[k].zeroed;
     out.push_back(std::move(s));
   }

@@ -137,6 +137,7 @@ run 0 "summary (segments)" eval "$dir/cop" "$dir/synth"
 run 2 "--method \"best\": expected cop, cop-noprop, dynamic, rigid" run "$dir/synth" -o "$dir/cop2" --method best
 run 2 "$dir/none: does not exist" run "$dir/none" -o "$dir/cop3"
 [ ! -e "$dir/cop3" ] || fail "a refused run created its output directory"
+run 2 "$dir/nope.json: cannot open the priors file" run "$dir/synth" -o "$dir/cop5" --priors "$dir/nope.json"
 interrupt_after 4 run "$dir/synth" -o "$dir/cop4" --iters 100000 --progress none
 [ ! -e "$dir/cop4/DONE" ] || fail "an interrupted run wrote DONE"
 interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000

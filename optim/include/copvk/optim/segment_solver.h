@@ -32,6 +32,10 @@ struct SolverSettings {
   // front and back faces meet at the contour, their halos add up outside the object but not
   // inside, so a wide blur shrinks the fitted silhouette (the object sits too far away).
   float sigma_start = 1.64f, sigma_end = 1.64f;
+  // Dropping clear losers: after `prune_after` steps only the `keep` starts with the highest
+  // mean IoU go on (0: all go on to the end).
+  int prune_after = 0;
+  std::size_t keep = 0;
 };
 
 struct SolvedStart {
@@ -44,6 +48,7 @@ struct SolvedStart {
   // The parameters stopped being usable (non-finite, a rotation that cannot be rebuilt, a
   // non-positive scale); the poses are the last usable ones.
   bool diverged = false;
+  int steps = 0;  // steps taken: fewer than the iterations when it diverged or was dropped
   std::size_t zeroed_gradients = 0;  // non-finite gradient entries taken as 0
 };
 
