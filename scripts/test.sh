@@ -5,7 +5,9 @@
 # (build-sanitize/) and runs them there: leak checks on the tests that touch no Vulkan driver
 # (the loader and drivers leak at unload, outside copvk), every other check on all of them. The
 # command-line scripts (cli, cli_data) run once, in the Release build, to keep the suite within
-# CI's 20 minutes.
+# CI's 20 minutes; the sanitizer build keeps line tables only (-g1): full debug information
+# took a test file 60 s to compile under the sanitizers, line tables 35 s, and stack traces
+# still name files and lines.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -13,7 +15,7 @@ bash scripts/build.sh
 (cd build && ctest --output-on-failure -j "$(nproc)")
 
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCOPVK_SANITIZE=ON
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCOPVK_SANITIZE=ON
 cmake --build build-sanitize -j "$(nproc)" --target copvk_tests
 export UBSAN_OPTIONS=print_stacktrace=1
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 \
