@@ -26,12 +26,14 @@ using copvk::hit::SegmentType;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
-copvk::hit::Bundle generated(const copvk::test::TempDir& tmp, const std::string& category) {
+copvk::hit::Bundle generated(const copvk::test::TempDir& tmp, const std::string& category,
+                             int frames = 40, const std::string& timeline = "") {
   copvk::synth::SynthOptions o;
   o.output = tmp / "hit";
   o.seed = 11;
-  o.frames = 40;
+  o.frames = frames;
   o.category = category;
+  if (!timeline.empty()) o.timeline = timeline;
   o.noise = copvk::synth::NoiseLevel::None;
   o.image_scale = 0.5;
   copvk::synth::generate_bundle(copvk::test::context(), o, [](std::size_t, std::size_t) {});
@@ -152,7 +154,7 @@ TEST_CASE("eval: the true poses score perfectly, and moved ones by the amount mo
 
 TEST_CASE("eval: a symmetric object turned about its axis has symmetry-aware ADD 0", "[eval]") {
   copvk::test::TempDir tmp;
-  auto b = generated(tmp, "glass");  // a surface of revolution about z
+  auto b = generated(tmp, "glass", 16, "static:8,stable:8");  // a surface of revolution about z
   const Isometry3d turned(Eigen::AngleAxisd(40 * std::numbers::pi / 180, Vector3d::UnitZ()));
   const auto poses = poses_of(b, tmp, turned, Vector3d::Zero());
   const auto& context = copvk::test::context();
@@ -175,7 +177,7 @@ TEST_CASE("eval: a symmetric object turned about its axis has symmetry-aware ADD
 TEST_CASE("eval: poses.json files that do not fit the bundle are rejected, naming the problem",
           "[eval]") {
   copvk::test::TempDir tmp;
-  const auto b = generated(tmp, "mug");
+  const auto b = generated(tmp, "mug", 16, "static:8,stable:8");
   poses_of(b, tmp, Isometry3d::Identity(), Vector3d::Zero());
   const auto file = tmp / "poses.json";
   const std::string good = copvk::test::read_file(file);
