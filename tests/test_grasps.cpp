@@ -30,7 +30,7 @@ copvk::hit::Bundle generated(const copvk::test::TempDir& tmp, std::uint64_t seed
 TEST_CASE("grasps: eq. 1 finds the generator's stable grasps within a few frames", "[grasps]") {
   for (std::uint64_t seed : {1, 2}) {
     copvk::test::TempDir tmp;
-    const auto b = generated(tmp, seed, 70);
+    const auto b = generated(tmp, seed, 48);
     const auto contacts = copvk::hit::ground_truth_contacts(b);
     const auto found = copvk::hit::grasp_timeline(b, contacts, 0.5);
     std::vector<copvk::hit::Segment> stable, truth;
