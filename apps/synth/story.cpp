@@ -16,8 +16,10 @@ using Eigen::Vector3d;
 using hit::SegmentType;
 
 constexpr double kDeg = std::numbers::pi / 180;
-constexpr double kTouch = 0.002;       // a closing finger stops within 2 mm of the surface
-constexpr double kPalmGap = 0.006;     // palm centre to the grasp site
+constexpr double kTouch = 0.002;        // a closing finger stops within 2 mm of the surface
+constexpr double kPalmGap = 0.006;      // palm centre to the grasp site, at the closest
+constexpr double kPalmGapStep = 0.004;  // and the steps tried further off
+constexpr int kPalmGapSteps = 8;
 constexpr double kPreGrasp = 0.08;     // approach distance along the palm normal
 constexpr double kClosureStep = 0.04;  // closure search step, then bisection
 constexpr std::size_t kPalmRegions[3] = {5, 6, 7};
@@ -209,18 +211,51 @@ class Director {
     const HandMesh open = rig.pose(rig.closure_pose({}));
     Vector3d palm = Vector3d::Zero();
     for (std::size_t r : kPalmRegions) palm += HandRig::region_centroid(open, r) / 3.0;
-    W.translation() = O * object_vertex(site) + out * kPalmGap - W.linear() * palm;
     std::vector<std::uint32_t> all(open.vertices.size() / 3);
     for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    for (int step = 0; step < 40 && touches(open, all, O.inverse() * W, 0.001); ++step)
-      W.translation() += out * 0.002;
 
-    Grip grip;
-    const Pose T_object_from_hand = O.inverse() * W;
-    for (int f = 0; f < kFingers; ++f) grip.closure[f] = close_finger(rig, f, T_object_from_hand);
-    grip.T_hand_from_object = T_object_from_hand.inverse();
-    anchor(rig, grip);
-    return {W, grip};
+    // Held against the object, the fingers wrap it and touch first with their middle bones, the
+    // tips left hovering; a little further off they curl onto it tip first, as in a real grasp
+    // (and as E_pull assumes). The palm's distance is the one that leaves the fingertips
+    // closest to the surface.
+    Pose best_W = W;
+    Grip best_grip;
+    double best_gaps = 1e30;
+    for (int g = 0; g < kPalmGapSteps; ++g) {
+      W.translation() =
+          O * object_vertex(site) + out * (kPalmGap + g * kPalmGapStep) - W.linear() * palm;
+      for (int step = 0; step < 40 && touches(open, all, O.inverse() * W, 0.001); ++step)
+        W.translation() += out * 0.002;
+      Grip grip;
+      const Pose T_object_from_hand = O.inverse() * W;
+      for (int f = 0; f < kFingers; ++f) grip.closure[f] = close_finger(rig, f, T_object_from_hand);
+      grip.T_hand_from_object = T_object_from_hand.inverse();
+      const double gaps = fingertip_gaps(rig, grip);
+      if (gaps < best_gaps - 1e-4) {
+        best_gaps = gaps;
+        best_W = W;
+        best_grip = grip;
+      }
+    }
+    anchor(rig, best_grip);
+    return {best_W, best_grip};
+  }
+
+  // Summed over the fingertips: each one's distance to the object at the grip's closure, at
+  // most 3 cm.
+  double fingertip_gaps(const HandRig& rig, const Grip& grip) const {
+    const HandMesh mesh = rig.pose(rig.closure_pose(grip.closure));
+    const Pose T_object_from_hand = grip.T_hand_from_object.inverse();
+    double sum = 0;
+    for (int f = 0; f < kFingers; ++f) {
+      double gap = 0.03;
+      for (std::uint32_t v : mesh.contact_regions[f]) {
+        const Vector3d p(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+        gap = std::min(gap, distance_.unsigned_distance(T_object_from_hand * p));
+      }
+      sum += gap;
+    }
+    return sum;
   }
 
   // The object points under the touching fingertips and the palm, for refitting.
