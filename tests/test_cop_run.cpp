@@ -168,3 +168,29 @@ TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop
         Approx(r.segments[0].starts[r.segments[0].chosen].iou));
   CHECK_THAT(reports[0].reason, Catch::Contains("highest mean IoU"));
 }
+
+TEST_CASE("HOMan: per-frame poses in every segment, smoothness instead of E_SG, no propagation",
+          "[cop]") {
+  test::TempDir tmp;
+  const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
+  cop::CopSettings settings;
+  settings.method = cop::Method::Homan;
+  settings.iterations = 6;
+  settings.frames = 3;
+  settings.render_size = 48;
+  const cop::CopResult r = cop::run_cop(test::context(), b, settings);
+  CHECK(r.visits == std::vector<std::size_t>{0, 1, 2});
+  for (const cop::SolvedSegment& s : r.segments) {
+    CHECK(s.visits == 1);
+    for (const SolvedStart& st : s.starts) {
+      CHECK_THAT(st.source, !Catch::Contains("propagated"));
+      CHECK(st.stable_grasp == 0);
+      CHECK(st.smoothness > 0);
+      CHECK(st.total == Approx(st.mask + st.push + st.pull + st.smoothness));
+    }
+  }
+  // The static segment too has a pose per frame, which drift apart as they are fitted alone.
+  const SolvedStart& rest = r.segments[0].starts[r.segments[0].chosen];
+  REQUIRE(rest.poses.size() == 3);
+  CHECK_FALSE(rest.poses[0].isApprox(rest.poses[2], 1e-9));
+}

@@ -257,14 +257,16 @@ TEST_CASE("run files: segments.json, run.json and DONE last", "[results]") {
   s.last = 104;
   s.hand = "left";
   s.frames_used = {101, 103, 104};
-  s.initialisations = {{"prior 0", 1.5, 0.2, 0.01, 0.02, 1.73, 0.61},
-                       {"prior 1", 0.9, 0.1, 0, 0.01, 1.01, 0.78}};
+  s.initialisations = {{"prior 0", 1.5, 0.2, 0.01, 0.02, 0, 1.73, 0.61},
+                       {"prior 1", 0.9, 0.1, 0, 0.01, 0.003, 1.013, 0.78}};
   s.chosen = 1;
   s.reason = "highest mean IoU (0.78)";
   results::write_segments_json(out / "segments.json", {s});
   const auto seg = nlohmann::json::parse(test::read_file(out / "segments.json"));
   CHECK(seg["segments"][0]["initialisations"][1]["energies"]["total"].get<double>() ==
-        Approx(1.01));
+        Approx(1.013));
+  CHECK(seg["segments"][0]["initialisations"][1]["energies"]["smoothness"].get<double>() ==
+        Approx(0.003));
   CHECK(seg["segments"][0]["chosen"] == 1);
   CHECK(seg["segments"][0]["hand"] == "left");
   results::RunInfo run{"0.1.0", "llvmpipe", "Mesa 22.3.6", {{"iters", 200}}, 7, {{"total", 12.5}}};

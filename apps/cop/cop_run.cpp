@@ -36,7 +36,8 @@ ObjectModel object_model(const hit::Bundle& b) {
 
 bool propagates(Method m) { return m == Method::Cop; }
 
-SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool scale) {
+SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool scale,
+                               const SegmentInput& input, const VertexMoments& moments) {
   SolverSettings s;
   const float per_256 = float(c.render_size * c.render_size) / (256.0f * 256.0f);
   s.sigma_start = c.sigma_start_256 * per_256;
@@ -47,10 +48,14 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
   s.adam.learning_rate = c.learning_rate;
   s.optimise_scale = scale;
   const bool hand = type != hit::SegmentType::Static;
-  s.layout = !hand || c.method == Method::Rigid ? PoseLayout::Shared : PoseLayout::PerFrame;
+  s.layout = c.method == Method::Homan            ? PoseLayout::PerFrame
+             : !hand || c.method == Method::Rigid ? PoseLayout::Shared
+                                                  : PoseLayout::PerFrame;
+  if (c.method == Method::Homan)
+    s.smoothness = TemporalSmoothness{c.lambda_smooth, moments, input.camera_from_frame};
   GeometryTerms& g = s.weights.geometry;
-  g.stable_grasp =
-      hand && c.method != Method::Dynamic && (type == hit::SegmentType::Stable || c.unstable_sg);
+  g.stable_grasp = hand && c.method != Method::Dynamic && c.method != Method::Homan &&
+                   (type == hit::SegmentType::Stable || c.unstable_sg);
   g.push = g.pull = hand;
   g.stable_grasp_weight = c.lambda_sg;
   g.physical_weight = c.lambda_phys;
@@ -81,7 +86,25 @@ std::string describe(const hit::Segment& s, std::size_t index) {
          std::to_string(s.first) + "-" + std::to_string(s.last) + ")";
 }
 
+constexpr std::pair<Method, const char*> kMethodNames[] = {{Method::Cop, "cop"},
+                                                           {Method::CopNoProp, "cop-noprop"},
+                                                           {Method::Dynamic, "dynamic"},
+                                                           {Method::Rigid, "rigid"},
+                                                           {Method::Homan, "homan"}};
+
 }  // namespace
+
+const char* method_name(Method method) {
+  for (const auto& [m, name] : kMethodNames)
+    if (m == method) return name;
+  return "?";
+}
+
+std::optional<Method> method_from_name(const std::string& name) {
+  for (const auto& [m, n] : kMethodNames)
+    if (name == n) return m;
+  return std::nullopt;
+}
 
 std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Order order) {
   const std::size_t N = b.segments.size();
@@ -115,6 +138,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   render.width = render.height = std::uint32_t(c.render_size);
   const float per_256 = float(c.render_size * c.render_size) / (256.0f * 256.0f);
   render.sigma_px = c.sigma_start_256 * per_256;
+  const VertexMoments moments = vertex_moments(object.mesh.vertices);
   SegmentEnergies energies(context, object.mesh, render);
 
   CopResult result;
@@ -150,7 +174,8 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
     }
     const auto begin = std::chrono::steady_clock::now();
     energies.set_segment(solved.input.energies);
-    const SolverSettings settings = solver_settings(c, seg.type, result.scale_optimised);
+    const SolverSettings settings =
+        solver_settings(c, seg.type, result.scale_optimised, solved.input, moments);
     const auto ran = solve_segment(energies, starts, settings, [&](int step, double best) {
       if (on_step)
         on_step({v + 1, result.visits.size(), si, step, c.iterations, starts.size(), best});

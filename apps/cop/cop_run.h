@@ -5,6 +5,7 @@
 // paper compares with, on the same initialisations.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,15 @@ enum class Method {
   CopNoProp,  // the same without propagation
   Dynamic,    // per-frame poses without E_SG (lambda_1 = 0)
   Rigid,      // one T_hand_from_object per hand segment
+  // HOMan (Hasson et al. 2021) as docs/design.md states it: per-frame poses in every segment,
+  // E_mask, contact (E_pull) and collision (E_push), and the object's temporal smoothness in
+  // the camera frame; no E_SG, no propagation.
+  Homan,
 };
+// "cop", "cop-noprop", "dynamic", "rigid", "homan".
+const char* method_name(Method method);
+std::optional<Method> method_from_name(const std::string& name);
+
 enum class Select { Iou, Mask };  // the best initialisation: highest mean IoU, lowest E_mask
 enum class Order { Circle, Forward };
 enum class ScaleMode { Auto, Optimise, Fixed };
@@ -48,6 +57,8 @@ struct CopSettings {
   // (keep 0: all of them run every step).
   double prune_fraction = 0.2;
   std::size_t keep = 3;
+  // HOMan's weight on the mean squared vertex displacement (m^2) between consecutive frames.
+  double lambda_smooth = 2000;
 };
 
 struct SolvedSegment {

@@ -66,7 +66,7 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
       else if (st.steps < r.iterations)
         source += " (dropped after " + std::to_string(st.steps) + " steps)";
       rep.initialisations.push_back(
-          {source, st.mask, st.stable_grasp, st.push, st.pull, st.total, st.iou});
+          {source, st.mask, st.stable_grasp, st.push, st.pull, st.smoothness, st.total, st.iou});
     }
     rep.chosen = s.chosen;
     rep.reason = s.reason;

@@ -50,7 +50,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("HIT_DIR", a->bundle, "The HIT bundle (docs/format.md)")->required();
   cmd->add_option("-o,--output", a->out, "Output directory (docs/format.md, \"Outputs\")")
       ->required();
-  cmd->add_option("--method", a->method, "cop, cop-noprop, dynamic or rigid");
+  cmd->add_option("--method", a->method, "cop, cop-noprop, dynamic, rigid or homan");
   cmd->add_option("--iters", s.iterations, "Adam steps per segment visit")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--lr", s.learning_rate, "Adam's learning rate")->check(CLI::PositiveNumber);
@@ -58,6 +58,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--lambda-sg", s.lambda_sg, "Weight on E_SG (SPEC.md's is 1)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--lambda-phys", s.lambda_phys, "Weight on E_push and E_pull (times 0.1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--lambda-smooth", s.lambda_smooth,
+                  "HOMan's weight on the object's temporal smoothness (per m^2)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--select", a->select, "Best initialisation by mean IoU (iou) or E_mask (mask)");
   cmd->add_option("--order", a->order, "Segment visiting order: circle or forward");
@@ -82,11 +85,11 @@ void add_run_command(CLI::App& app) {
   cmd->callback([a] {
     const auto start = std::chrono::steady_clock::now();
     cop::CopSettings settings = a->settings;
-    settings.method = parse_choice<cop::Method>("--method", a->method,
-                                                {{"cop", cop::Method::Cop},
-                                                 {"cop-noprop", cop::Method::CopNoProp},
-                                                 {"dynamic", cop::Method::Dynamic},
-                                                 {"rigid", cop::Method::Rigid}});
+    const auto method = cop::method_from_name(a->method);
+    if (!method)
+      fail_input("--method \"" + a->method +
+                 "\": expected cop, cop-noprop, dynamic, rigid or homan");
+    settings.method = *method;
     settings.select = parse_choice<cop::Select>(
         "--select", a->select, {{"iou", cop::Select::Iou}, {"mask", cop::Select::Mask}});
     settings.order = parse_choice<cop::Order>(

@@ -31,6 +31,7 @@ void write_segments_json(const fs::path& file, const std::vector<SegmentReport>&
                          {"stable_grasp", i.stable_grasp},
                          {"push", i.push},
                          {"pull", i.pull},
+                         {"smoothness", i.smoothness},
                          {"total", i.total}}},
                        {"iou", i.iou}});
     list.push_back({{"type", s.type},

@@ -13,8 +13,8 @@ namespace copvk::results {
 
 struct InitialisationReport {
   std::string source;  // "prior 3", "yaw 7", "identity", "propagated from segment 1", ...
-  double mask = 0, stable_grasp = 0, push = 0, pull = 0, total = 0;  // final energies
-  double iou = 0;                                                    // mean over the frames
+  double mask = 0, stable_grasp = 0, push = 0, pull = 0, smoothness = 0, total = 0;  // final
+  double iou = 0;  // mean over the frames
 };
 
 struct SegmentReport {

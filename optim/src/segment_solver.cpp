@@ -30,6 +30,14 @@ void batch(const std::vector<Running>& runs, const std::vector<std::size_t>& whi
   }
 }
 
+// The smoothness term of batch entry `a` (0 without one), its gradient added into `grad`.
+double smoothness(const SolverSettings& settings, std::span<const std::array<float, 16>> poses,
+                  std::span<const float> scales, std::size_t a, std::uint32_t T,
+                  std::span<PoseGradient> grad) {
+  if (!settings.smoothness) return 0;
+  return add_temporal_smoothness(*settings.smoothness, poses.subspan(a * T, T), scales[a], grad);
+}
+
 }  // namespace
 
 std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
@@ -81,15 +89,17 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < active.size(); ++a) {
       Running& r = runs[active[a]];
-      if (!std::isfinite(e.total[a])) {
+      std::vector<PoseGradient> grad(e.grad.begin() + a * T, e.grad.begin() + (a + 1) * T);
+      const double total = e.total[a] + smoothness(settings, poses, scales, a, T, grad);
+      if (!std::isfinite(total)) {
         r.diverged = true;
         r.params.values() = r.last_valid;
         continue;
       }
-      best = std::min(best, e.total[a]);
+      best = std::min(best, total);
       ++r.steps;
       r.last_valid = r.params.values();
-      const Eigen::VectorXd g = r.params.gradient(std::span(e.grad).subspan(a * T, T));
+      const Eigen::VectorXd g = r.params.gradient(grad);
       r.zeroed += r.adam.step(r.params.values(), g);
       if (!r.params.valid()) {
         r.diverged = true;
@@ -115,7 +125,9 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     s.stable_grasp = e.stable_grasp[k];
     s.push = e.push[k];
     s.pull = e.pull[k];
-    s.total = e.total[k];
+    std::vector<PoseGradient> unused(T);
+    s.smoothness = smoothness(settings, poses, scales, k, T, unused);
+    s.total = e.total[k] + s.smoothness;
     for (std::uint32_t t = 0; t < T; ++t) s.iou += ious[k * T + t] / T;
     s.diverged = runs[k].diverged;
     s.steps = runs[k].steps;

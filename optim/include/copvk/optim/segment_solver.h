@@ -3,6 +3,7 @@
 // parameters updated by Adam from one batched evaluation of all energies per step.
 #include <Eigen/Geometry>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "copvk/optim/adam.h"
 #include "copvk/optim/pose_parameters.h"
 #include "copvk/optim/segment_energies.h"
+#include "copvk/optim/temporal_smoothness.h"
 
 namespace copvk {
 
@@ -36,6 +38,8 @@ struct SolverSettings {
   // mean IoU go on (0: all go on to the end).
   int prune_after = 0;
   std::size_t keep = 0;
+  // HOMan's temporal term, added to the energies where set (the HOMan baseline).
+  std::optional<TemporalSmoothness> smoothness;
 };
 
 struct SolvedStart {
@@ -43,7 +47,7 @@ struct SolvedStart {
   std::vector<Eigen::Isometry3d> poses;  // T, T_frame_from_object
   double scale = 1;
   // At the returned poses, weights included, summed over the T frames.
-  double mask = 0, stable_grasp = 0, push = 0, pull = 0, total = 0;
+  double mask = 0, stable_grasp = 0, push = 0, pull = 0, smoothness = 0, total = 0;
   double iou = 0;  // mean over the T frames
   // The parameters stopped being usable (non-finite, a rotation that cannot be rebuilt, a
   // non-positive scale); the poses are the last usable ones.
