@@ -24,8 +24,9 @@ add_executable(copvk
   cmd_import_hot3d_sample.cpp
   cmd_eval.cpp
   cmd_run.cpp
-  cmd_priors.cpp)
-target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop CLI11::CLI11 nlohmann_json::nlohmann_json)
+  cmd_priors.cpp
+  cmd_hitbench.cpp)
+target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop copvk::hitbench CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj"
   COPVK_DEFAULT_PRIORS="${PROJECT_SOURCE_DIR}/assets/priors/epic_synth_priors.json"

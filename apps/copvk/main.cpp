@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   copvk::cli::add_eval_command(app);
   copvk::cli::add_run_command(app);
   copvk::cli::add_priors_command(app);
+  copvk::cli::add_hitbench_command(app);
   copvk::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);

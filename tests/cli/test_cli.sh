@@ -140,6 +140,31 @@ run 2 "$dir/none: does not exist" run "$dir/none" -o "$dir/cop3"
 run 2 "$dir/nope.json: cannot open the priors file" run "$dir/synth" -o "$dir/cop5" --priors "$dir/nope.json"
 interrupt_after 4 run "$dir/synth" -o "$dir/cop4" --iters 100000 --progress none
 [ ! -e "$dir/cop4/DONE" ] || fail "an interrupted run wrote DONE"
+# hitbench: a tiny fixed set, every method's runs and tables; with every initialisation run to
+# the end, propagation only adds starts, so COP's chosen start never has a lower IoU than
+# COP without propagation in any segment.
+run 0 "wrote $dir/hb/hitbench.md" hitbench -o "$dir/hb" --hits 2 --length 40 --iters 8 --frames 3 \
+  --render-size 48 --methods cop,cop-noprop,homan --keep 0 --objects '' --timelines ''
+"$python" - "$dir/hb" <<'PY' || fail "hitbench's results break an ordering that must hold"
+import json, sys, pathlib
+out = pathlib.Path(sys.argv[1])
+bench = json.load(open(out / "hitbench.json"))
+assert set(bench["methods"]) == {"cop", "cop-noprop", "homan"}, bench["methods"].keys()
+counts = {m: sum(len(r["segments"]) for r in v["eval"]["runs"]) for m, v in bench["methods"].items()}
+assert len(set(counts.values())) == 1 and counts["cop"] >= 2 * 3, counts
+for hit in bench["hits"]:
+    chosen = {}
+    for m in ("cop", "cop-noprop"):
+        segs = json.load(open(out / "runs" / m / hit["name"] / "segments.json"))["segments"]
+        chosen[m] = [s["initialisations"][s["chosen"]]["iou"] for s in segs]
+    for a, b in zip(chosen["cop"], chosen["cop-noprop"]):
+        assert a >= b - 1e-4, (hit["name"], chosen)
+md = (out / "hitbench.md").read_text()
+for needle in ("Table 2", "Table 4", "Table 5", "Wall time per segment", "| homan |"):
+    assert needle in md, needle
+PY
+run 2 "--methods: \"best\": expected cop" hitbench -o "$dir/hb2" --methods cop,best
+run 2 "$dir/hb: exists and is not an empty directory" hitbench -o "$dir/hb" --hits 1
 interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi
 exit $((failures > 0))

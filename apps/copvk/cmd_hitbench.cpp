@@ -1,0 +1,184 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "cop/cop_run.h"
+#include "cop/grasp_priors_file.h"
+#include "cop/run_outputs.h"
+#include "copvk/engine/context.h"
+#include "copvk/engine/error.h"
+#include "eval/run_metrics.h"
+#include "hitbench/bench_report.h"
+#include "hitbench/bench_set.h"
+#include "interrupt.h"
+#include "io/atomic_file.h"
+#include "results/poses_file.h"
+#include "results/run_files.h"
+
+namespace copvk::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kSharedObjects = "../shared/data/objects/epic";
+const char* kSharedTimelines = "../shared/data/timelines/epic_hit.json";
+
+struct HitbenchArgs {
+  std::string out = "hitbench", methods = "cop,cop-noprop,dynamic,rigid,homan", noise = "low",
+              objects = "default", timelines = "default", priors = "default", device;
+  hitbench::BenchSetOptions set;
+  cop::CopSettings settings;
+};
+
+std::vector<cop::Method> parse_methods(const std::string& list) {
+  std::vector<cop::Method> out;
+  std::stringstream in(list);
+  for (std::string name; std::getline(in, name, ',');) {
+    const auto m = cop::method_from_name(name);
+    if (!m)
+      fail_input("--methods: \"" + name + "\": expected cop, cop-noprop, dynamic, rigid or homan");
+    out.push_back(*m);
+  }
+  if (out.empty()) fail_input("--methods: expected at least one method");
+  return out;
+}
+
+// "default": `shared` where it exists, else none; "": none; anything else must exist.
+std::optional<fs::path> data_path(const std::string& option, const std::string& value,
+                                  const char* shared) {
+  if (value == "default")
+    return fs::exists(shared) ? std::optional<fs::path>(shared) : std::nullopt;
+  if (value.empty()) return std::nullopt;
+  if (!fs::exists(value)) fail_input(option + " " + value + ": no such file or directory");
+  return fs::path(value);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+void add_hitbench_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "hitbench",
+      "Generate a fixed set of timelines, run every method on them, evaluate, and write tables "
+      "shaped like the paper's");
+  auto a = std::make_shared<HitbenchArgs>();
+  cmd->add_option("-o,--output", a->out, "Output directory (must not exist or be empty)");
+  cmd->add_option("--hits", a->set.hits, "Timelines, categories in turn")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--seed", a->set.seed, "First generator seed");
+  cmd->add_option("--methods", a->methods,
+                  "Comma-separated: cop, cop-noprop, dynamic, rigid, homan");
+  cmd->add_option("--noise", a->noise, "Generator noise: none, low, default or high");
+  cmd->add_option("--length", a->set.frames, "Frames per timeline, before inserted transitions")
+      ->check(CLI::Range(16, 2000));
+  cmd->add_option("--image-scale", a->set.image_scale, "Rendered fraction of the camera's size")
+      ->check(CLI::Range(0.05, 1.0));
+  cmd->add_option("--objects", a->objects,
+                  std::string("Folder of CATEGORY.obj CAD templates (default ") + kSharedObjects +
+                      " where present; '' for the generator's objects)");
+  cmd->add_option("--timelines", a->timelines,
+                  std::string("Published timelines to draw shapes from (default ") +
+                      kSharedTimelines + " where present; '' for the generator's default)");
+  cmd->add_option("--priors", a->priors,
+                  "Stable-grasp priors (default: the shipped ones with CAD templates, the SO(3) "
+                  "spread with generated objects)");
+  cmd->add_option("--iters", a->settings.iterations, "Adam steps per segment visit")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--frames", a->settings.frames, "Frames sampled per segment");
+  cmd->add_option("--render-size", a->settings.render_size, "Crop render size R")
+      ->check(CLI::Range(16, 1024));
+  cmd->add_option("--keep", a->settings.keep,
+                  "Initialisations kept after 20 % of the steps (0: all run to the end)");
+  cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
+  cmd->callback([a] {
+    const auto methods = parse_methods(a->methods);
+    hitbench::BenchSetOptions set = a->set;
+    set.noise = synth::parse_noise_level(a->noise);
+    set.objects = data_path("--objects", a->objects, kSharedObjects);
+    set.timelines = data_path("--timelines", a->timelines, kSharedTimelines);
+    std::optional<cop::GraspPriors> priors;
+    const std::string priors_file =
+        a->priors == "default" ? (set.objects ? COPVK_DEFAULT_PRIORS : "") : a->priors;
+    if (!priors_file.empty()) priors = cop::read_grasp_priors(priors_file);
+    const fs::path out = a->out;
+    if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
+      fail_input(out.string() + ": exists and is not an empty directory");
+
+    ContextOptions context_options;
+    context_options.device = a->device;
+    const Context context(context_options);
+    set.directory = out / "hits";
+    fs::create_directories(set.directory);
+    const auto hits = hitbench::generate_bench_set(context, set, [](std::size_t i, std::size_t n) {
+      stop_if_interrupted();
+      std::fprintf(stderr, "copvk hitbench: generating timeline %zu/%zu\n", i + 1, n);
+    });
+
+    std::vector<hitbench::MethodResult> results;
+    for (cop::Method m : methods) {
+      hitbench::MethodResult r;
+      r.method = cop::method_name(m);
+      cop::CopSettings settings = a->settings;
+      settings.method = m;
+      settings.priors = priors ? &*priors : nullptr;
+      for (std::size_t i = 0; i < hits.size(); ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        const hit::Bundle bundle = hit::load_bundle(hits[i].bundle);
+        const auto run = cop::run_cop(context, bundle, settings,
+                                      [](const cop::CopProgress&) { stop_if_interrupted(); });
+        const auto poses = results::complete_poses(bundle, cop::pose_samples(run));
+        const fs::path dir = out / "runs" / r.method / hits[i].name;
+        fs::create_directories(dir);
+        results::write_poses_json(dir / "poses.json", poses);
+        results::write_segments_json(dir / "segments.json", cop::segment_reports(bundle, run));
+        results::write_done(dir);
+        for (std::size_t s = 0; s < run.segments.size(); ++s)
+          r.times.push_back({bundle.segments[s].type, run.segments[s].seconds});
+        r.runs.push_back(eval::evaluate_run(context, bundle, poses));
+        std::fprintf(stderr, "copvk hitbench: %s %zu/%zu (%s): %.1f s\n", r.method.c_str(), i + 1,
+                     hits.size(), hits[i].category.c_str(), seconds_since(start));
+      }
+      results.push_back(std::move(r));
+    }
+
+    const auto& c = a->settings;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "%zu timelines from seed %llu, noise %s, %d frames each; objects: %s; "
+                  "timeline shapes: %s; priors: %s. Per segment: %zu frames, %d steps, R = %d, "
+                  "%zu initialisations kept after 20 %% of the steps. "
+                  "Device: %s.",
+                  hits.size(), static_cast<unsigned long long>(set.seed), a->noise.c_str(),
+                  set.frames, set.objects ? set.objects->string().c_str() : "generated",
+                  set.timelines ? set.timelines->string().c_str() : "the generator's default",
+                  priors_file.empty() ? "SO(3) spread" : priors_file.c_str(), c.frames,
+                  c.iterations, c.render_size, c.keep, context.device_info().name.c_str());
+    const nlohmann::json settings = {{"hits", hits.size()},
+                                     {"seed", set.seed},
+                                     {"noise", a->noise},
+                                     {"length", set.frames},
+                                     {"image_scale", set.image_scale},
+                                     {"objects", set.objects ? set.objects->string() : ""},
+                                     {"timelines", set.timelines ? set.timelines->string() : ""},
+                                     {"priors", priors_file},
+                                     {"frames", c.frames},
+                                     {"iters", c.iterations},
+                                     {"render_size", c.render_size},
+                                     {"keep", c.keep},
+                                     {"device", context.device_info().name}};
+    const std::string markdown = hitbench::bench_markdown(hits, results, line);
+    io::write_text_file_atomic(out / "hitbench.json",
+                               hitbench::bench_json(hits, results, settings).dump(1) + "\n");
+    io::write_text_file_atomic(out / "hitbench.md", markdown);
+    std::cout << markdown << "\nwrote " << (out / "hitbench.md").string() << " and "
+              << (out / "hitbench.json").string() << "\n";
+  });
+}
+
+}  // namespace copvk::cli
