@@ -17,7 +17,8 @@ add_library(copvk_optim STATIC
   src/adam.cpp
   src/pose_parameters.cpp
   src/segment_solver.cpp
-  src/temporal_smoothness.cpp)
+  src/temporal_smoothness.cpp
+  src/mesh_symmetry.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -158,9 +158,11 @@ TEST_CASE("eval: a symmetric object turned about its axis has symmetry-aware ADD
   const Isometry3d turned(Eigen::AngleAxisd(40 * std::numbers::pi / 180, Vector3d::UnitZ()));
   const auto poses = poses_of(b, tmp, turned, Vector3d::Zero());
   const auto& context = copvk::test::context();
-  const auto plain = copvk::eval::evaluate_run(context, b, poses);
-  b.object.symmetry.continuous.push_back({{0, 0, 1}, {0, 0, 0}});
+  // The generator declares the glass's axis itself; without it, ADD counts the turn.
+  REQUIRE(b.object.symmetry.continuous.size() == 1);
   const auto symmetric = copvk::eval::evaluate_run(context, b, poses);
+  b.object.symmetry.continuous.clear();
+  const auto plain = copvk::eval::evaluate_run(context, b, poses);
   CHECK(symmetric.symmetries == 360);
   for (std::size_t s = 0; s < b.segments.size(); ++s) {
     INFO("segment " << s);

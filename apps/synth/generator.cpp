@@ -10,6 +10,7 @@
 #include "copvk/engine/error.h"
 #include "copvk/optim/contact_metrics.h"
 #include "copvk/optim/mesh_distance.h"
+#include "copvk/optim/mesh_symmetry.h"
 #include "hit/hand_topology.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
@@ -116,6 +117,25 @@ const char* transition_name(Transition t) {
       return "nudge";
     case Transition::Regrasp:
       return "regrasp";
+  }
+  return nullptr;
+}
+
+// object.symmetry (BOP style, metres) for a template that turns onto itself about its vertical
+// axis, else null: a continuous axis, or the half turn.
+json object_symmetry(const io::TriangleMesh& mesh) {
+  const std::vector<double> vertices(mesh.vertices.begin(), mesh.vertices.end());
+  const DetectedSymmetry s = detect_vertical_symmetry(vertices, mesh.faces);
+  const Eigen::Vector3d& c = s.axis_point;
+  switch (s.kind) {
+    case VerticalSymmetry::Continuous:
+      return {{"symmetries_continuous",
+               json::array({{{"axis", {0, 0, 1}}, {"offset", {c.x(), c.y(), c.z()}}}})}};
+    case VerticalSymmetry::HalfTurn:
+      return {{"symmetries_discrete",
+               json::array({{-1, 0, 0, 2 * c.x(), 0, -1, 0, 2 * c.y(), 0, 0, 1, 0, 0, 0, 0, 1}})}};
+    case VerticalSymmetry::None:
+      break;
   }
   return nullptr;
 }
@@ -293,6 +313,8 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
               {"frames", frames},
               {"segments", segments},
               {"ground_truth", ground_truth}};
+  if (json symmetry = object_symmetry(templ); !symmetry.is_null())
+    doc["object"]["symmetry"] = symmetry;
   io::write_text_file_atomic(dir / "hit.json", doc.dump(1) + "\n");
   const NoiseSettings& n = noise;
   json settings = {{"copvk_synth", 1},
