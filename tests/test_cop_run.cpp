@@ -8,8 +8,11 @@
 #include "cop/initialisations.h"
 #include "cop/run_outputs.h"
 #include "cop/segment_input.h"
+#include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/row_major.h"
 #include "eval/run_metrics.h"
 #include "hit/eigen_pose.h"
+#include "io/triangle_mesh.h"
 #include "results/poses_file.h"
 #include "support/files.h"
 #include "support/test_context.h"
@@ -44,6 +47,15 @@ hit::Bundle generated(const test::TempDir& tmp, const std::string& timeline, std
   o.image_scale = 0.5;
   synth::generate_bundle(test::context(), o, [](std::size_t, std::size_t) {});
   return hit::load_bundle(tmp / "hit");
+}
+
+// Enough to find a resting object to ADD@10 %.
+cop::CopSettings resting_object_settings() {
+  cop::CopSettings s;
+  s.iterations = 60;
+  s.frames = 4;
+  s.render_size = 96;
+  return s;
 }
 
 Eigen::Isometry3d truth_in_camera(const hit::Bundle& b, std::size_t i) {
@@ -144,10 +156,8 @@ TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
 TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:12", 5);
-  cop::CopSettings settings;
-  settings.iterations = 60;
-  settings.frames = 4;
-  settings.render_size = 96;
+  cop::CopSettings settings = resting_object_settings();
+  settings.coarse_render_size = 0;  // every step at the full render size
   std::size_t steps = 0;
   const cop::CopResult r =
       cop::run_cop(test::context(), b, settings, [&](const cop::CopProgress&) { ++steps; });
@@ -193,4 +203,54 @@ TEST_CASE("HOMan: per-frame poses in every segment, smoothness instead of E_SG, 
   const SolvedStart& rest = r.segments[0].starts[r.segments[0].chosen];
   REQUIRE(rest.poses.size() == 3);
   CHECK_FALSE(rest.poses[0].isApprox(rest.poses[2], 1e-9));
+}
+
+TEST_CASE("COP coarse to fine: geometry weighs the same at half the render size once scaled",
+          "[cop]") {
+  test::TempDir tmp;
+  const hit::Bundle b = generated(tmp, "stable:10", 4);
+  const hit::Segment& seg = b.segments[0];
+  const cop::SegmentInput fine = cop::segment_input(b, seg, 4, 96);
+  const cop::SegmentInput coarse = cop::segment_input(b, seg, 4, 48);
+  REQUIRE(fine.frames == coarse.frames);
+  const io::TriangleMesh mesh = io::load_mesh(b.object.mesh);
+  ObjectMesh object{mesh.vertices, mesh.faces, angle_weighted_normals(mesh.vertices, mesh.faces)};
+  SegmentEnergies at_fine(test::context(), object, {96, 96});
+  SegmentEnergies at_coarse(test::context(), object, {48, 48});
+  at_fine.set_segment(fine.energies);
+  at_coarse.set_segment(coarse.energies);
+  std::vector<std::array<float, 16>> poses;
+  for (std::size_t t = 0; t < fine.frames.size(); ++t)
+    poses.push_back(
+        row_major(fine.camera_from_frame[t].inverse() * truth_in_camera(b, fine.frames[t]) *
+                  Eigen::Translation3d(0.004 * double(t), 0.01, 0)));
+  const std::vector<float> scales{1.0f};
+  SegmentWeights w;
+  const SegmentEvaluation f = at_fine.evaluate(poses, scales, w);
+  w.geometry.stable_grasp_weight = w.geometry.physical_weight = 2;  // R / R_c
+  const SegmentEvaluation c = at_coarse.evaluate(poses, scales, w);
+  REQUIRE(f.stable_grasp[0] > 0);
+  REQUIRE(f.pull[0] > 0);
+  CHECK(c.stable_grasp[0] == Approx(f.stable_grasp[0]).epsilon(1e-4));
+  CHECK(c.push[0] == Approx(f.push[0]).epsilon(1e-4).margin(1e-9));
+  CHECK(c.pull[0] == Approx(f.pull[0]).epsilon(1e-4));
+}
+
+TEST_CASE(
+    "COP coarse to fine: three quarters of the steps at half the render size still find "
+    "a resting object",
+    "[cop]") {
+  test::TempDir tmp;
+  const hit::Bundle b = generated(tmp, "static:12", 5);
+  cop::CopSettings settings = resting_object_settings();
+  REQUIRE(settings.coarse_render_size == -1);  // the default: half the render size
+  REQUIRE(settings.coarse_fraction == 0.75);
+  const cop::CopResult r = cop::run_cop(test::context(), b, settings);
+  const auto poses = results::complete_poses(b, cop::pose_samples(r));
+  const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
+  INFO("ADD " << *m.segments[0].add_m << " m of a " << m.diameter_m << " m object");
+  CHECK((*m.segments[0].add_success)[2]);
+  settings.coarse_render_size = 96;
+  CHECK_THROWS_WITH(cop::run_cop(test::context(), b, settings),
+                    Catch::Contains("must be below the render size 96"));
 }

@@ -10,6 +10,7 @@
 #include "copvk/optim/adam.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/pose_parameters.h"
+#include "copvk/optim/row_major.h"
 #include "copvk/optim/segment_solver.h"
 #include "support/scenes.h"
 #include "support/test_context.h"
@@ -24,13 +25,6 @@ Eigen::Isometry3d pose_of(const Eigen::Vector3d& axis_angle, const Eigen::Vector
     T.linear() = Eigen::AngleAxisd(axis_angle.norm(), axis_angle.normalized()).toRotationMatrix();
   T.translation() = t;
   return T;
-}
-
-std::array<float, 16> row_major(const Eigen::Isometry3d& T) {
-  std::array<float, 16> out{};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out[std::size_t(4 * r + c)] = float(T.matrix()(r, c));
-  return out;
 }
 
 }  // namespace

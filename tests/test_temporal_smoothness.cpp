@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include "copvk/optim/row_major.h"
 #include "copvk/optim/temporal_smoothness.h"
 
 using namespace copvk;
@@ -24,13 +25,6 @@ Eigen::Isometry3d random_pose(std::mt19937& rng) {
   T.linear() = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
   T.translation() = Eigen::Vector3d(n(rng), n(rng), n(rng)) * 0.2;
   return T;
-}
-
-std::array<float, 16> row_major(const Eigen::Isometry3d& T) {
-  std::array<float, 16> out{};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out[std::size_t(4 * r + c)] = float(T.matrix()(r, c));
-  return out;
 }
 
 Case random_case(std::uint32_t seed, std::size_t T) {

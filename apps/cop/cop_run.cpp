@@ -7,7 +7,7 @@
 #include "cop/initialisations.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
-#include "io/triangle_mesh.h"
+#include "hit/object_mesh.h"
 
 namespace copvk::cop {
 namespace {
@@ -18,10 +18,9 @@ struct ObjectModel {
 };
 
 ObjectModel object_model(const hit::Bundle& b) {
-  const io::TriangleMesh mesh = io::load_mesh(b.object.mesh);
+  const io::TriangleMesh mesh = hit::object_mesh_metres(b);
   ObjectModel o;
   o.mesh.vertices = mesh.vertices;
-  for (float& v : o.mesh.vertices) v = float(v * b.object.metres_per_unit);
   o.mesh.faces = mesh.faces;
   o.mesh.normals = angle_weighted_normals(o.mesh.vertices, o.mesh.faces);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
@@ -140,6 +139,21 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   render.sigma_px = c.sigma_start_256 * per_256;
   const VertexMoments moments = vertex_moments(object.mesh.vertices);
   SegmentEnergies energies(context, object.mesh, render);
+  std::optional<SegmentEnergies> coarse_energies;
+  CoarseStage coarse;
+  const int coarse_size = c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
+  if (coarse_size > 0) {
+    if (coarse_size >= c.render_size)
+      fail_input("the coarse render size " + std::to_string(coarse_size) +
+                 " must be below the render size " + std::to_string(c.render_size));
+    RenderSettings coarse_render = render;
+    coarse_render.width = coarse_render.height = std::uint32_t(coarse_size);
+    coarse_energies.emplace(context, object.mesh, coarse_render);
+    coarse.energies = &*coarse_energies;
+    coarse.steps = int(c.coarse_fraction * c.iterations);
+    coarse.geometry_scale = float(c.render_size) / float(coarse_size);
+    coarse.sigma_scale = 1 / (coarse.geometry_scale * coarse.geometry_scale);
+  }
 
   CopResult result;
   result.scale_optimised =
@@ -174,12 +188,17 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
     }
     const auto begin = std::chrono::steady_clock::now();
     energies.set_segment(solved.input.energies);
+    if (coarse_energies)
+      coarse_energies->set_segment(segment_input(b, seg, c.frames, coarse_size).energies);
     const SolverSettings settings =
         solver_settings(c, seg.type, result.scale_optimised, solved.input, moments);
-    const auto ran = solve_segment(energies, starts, settings, [&](int step, double best) {
-      if (on_step)
-        on_step({v + 1, result.visits.size(), si, step, c.iterations, starts.size(), best});
-    });
+    const auto ran = solve_segment(
+        energies, starts, settings,
+        [&](int step, double best) {
+          if (on_step)
+            on_step({v + 1, result.visits.size(), si, step, c.iterations, starts.size(), best});
+        },
+        coarse);
     solved.seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     solved.starts.insert(solved.starts.end(), ran.begin(), ran.end());

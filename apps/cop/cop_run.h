@@ -57,6 +57,11 @@ struct CopSettings {
   // (keep 0: all of them run every step).
   double prune_fraction = 0.2;
   std::size_t keep = 3;
+  // Coarse to fine: the first coarse_fraction of each visit's steps render at
+  // coarse_render_size (-1: render_size / 2; 0: every step at render_size). On 30-frame stable
+  // grasps at R = 256 it took 86-101 s down to 55-66 s at the same ADD (docs/benchmarks.md).
+  int coarse_render_size = -1;
+  double coarse_fraction = 0.75;
   // HOMan's weight on the mean squared vertex displacement (m^2) between consecutive frames.
   double lambda_smooth = 2000;
 };

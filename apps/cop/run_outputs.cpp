@@ -4,8 +4,8 @@
 
 #include "copvk/engine/depth_rasterizer.h"
 #include "hit/eigen_pose.h"
+#include "hit/object_mesh.h"
 #include "io/image_io.h"
-#include "io/triangle_mesh.h"
 #include "results/overlay.h"
 #include "results/scene_glb.h"
 
@@ -18,14 +18,6 @@ std::vector<std::uint32_t> flat_faces(const hit::HandTopology& t) {
   std::vector<std::uint32_t> out;
   for (const auto& f : t.faces) out.insert(out.end(), f.begin(), f.end());
   return out;
-}
-
-std::vector<float> object_metres(const hit::Bundle& b, std::vector<std::uint32_t>& faces) {
-  const io::TriangleMesh mesh = io::load_mesh(b.object.mesh);
-  faces = mesh.faces;
-  std::vector<float> v = mesh.vertices;
-  for (float& x : v) x = float(x * b.object.metres_per_unit);
-  return v;
 }
 
 std::map<std::int64_t, std::size_t> frame_indices(const hit::Bundle& b) {
@@ -78,10 +70,13 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
 void write_overlays(const Context& context, const hit::Bundle& b,
                     const std::vector<results::FramePose>& poses,
                     const std::filesystem::path& directory) {
-  std::vector<std::uint32_t> object_faces;
-  const std::vector<float> object = object_metres(b, object_faces);
+  const io::TriangleMesh object_mesh = hit::object_mesh_metres(b);
+  const std::vector<float>& object = object_mesh.vertices;
+  const std::vector<std::uint32_t>& object_faces = object_mesh.faces;
   const auto index = frame_indices(b);
   std::map<std::pair<int, int>, std::unique_ptr<DepthRasterizer>> rasterizers;
+  std::map<std::string, std::vector<std::uint32_t>> hand_faces;
+  for (const auto& [side, hand] : b.hands) hand_faces[side] = flat_faces(hand.topology);
   for (const results::FramePose& p : poses) {
     const std::size_t i = index.at(p.frame);
     const hit::Frame& fr = b.frames[i];
@@ -102,7 +97,7 @@ void write_overlays(const Context& context, const hit::Bundle& b,
       const auto base = std::uint32_t(vertices.size() / 3);
       const float* first = &hand.vertices[i * hand.vertex_count * 3];
       vertices.insert(vertices.end(), first, first + hand.vertex_count * 3);
-      for (std::uint32_t f : flat_faces(hand.topology)) faces.push_back(base + f);
+      for (std::uint32_t f : hand_faces.at(side)) faces.push_back(base + f);
     }
     const Intrinsics K{float(fr.camera.fx), float(fr.camera.fy), float(fr.camera.cx + 0.5),
                        float(fr.camera.cy + 0.5)};
@@ -127,7 +122,9 @@ void write_overlays(const Context& context, const hit::Bundle& b,
 void write_scene(const hit::Bundle& b, const std::vector<results::FramePose>& poses,
                  const std::filesystem::path& file) {
   results::SceneMesh object;
-  object.vertices = object_metres(b, object.faces);
+  io::TriangleMesh mesh = hit::object_mesh_metres(b);
+  object.vertices = std::move(mesh.vertices);
+  object.faces = std::move(mesh.faces);
   const auto index = frame_indices(b);
   // One hand mesh topology for the scene: the first hand segment's; frames of a hand whose
   // faces differ (the other side, wound the other way) show no hand.

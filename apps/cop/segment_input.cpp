@@ -4,18 +4,12 @@
 
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/row_major.h"
 #include "hit/eigen_pose.h"
 #include "hit/frame_crop.h"
 
 namespace copvk::cop {
 namespace {
-
-std::array<float, 16> row_major(const Eigen::Isometry3d& T) {
-  std::array<float, 16> out{};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out[std::size_t(4 * r + c)] = float(T.matrix()(r, c));
-  return out;
-}
 
 // The hand's contact regions over the sampled frames, in the hand frame.
 HandContacts hand_contacts(const hit::HandTrack& hand, const std::vector<std::size_t>& frames,

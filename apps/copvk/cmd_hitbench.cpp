@@ -151,7 +151,8 @@ void add_hitbench_command(CLI::App& app) {
     char line[512];
     std::snprintf(line, sizeof line,
                   "%zu timelines from seed %llu, noise %s, %d frames each; objects: %s; "
-                  "timeline shapes: %s; priors: %s. Per segment: %zu frames, %d steps, R = %d, "
+                  "timeline shapes: %s; priors: %s. Per segment: %zu frames, %d steps, R = %d "
+                  "(the first 75 %% of the steps at R / 2), "
                   "%zu initialisations kept after 20 %% of the steps. "
                   "Device: %s.",
                   hits.size(), static_cast<unsigned long long>(set.seed), a->noise.c_str(),

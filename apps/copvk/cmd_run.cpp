@@ -74,6 +74,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--sigma-end", s.sigma_end_256,
                   "Blur at the last step (falls geometrically), px^2 at R = 256")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--coarse-size", s.coarse_render_size,
+                  "Render size of the first --coarse-at of the steps (default: half the render "
+                  "size; 0: none)")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--coarse-at", s.coarse_fraction, "Fraction of the steps rendered coarse")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--keep", s.keep,
                   "Initialisations kept after --prune-at of the steps (0: all run to the end)");
   cmd->add_option("--prune-at", s.prune_fraction, "Fraction of the steps before dropping")
@@ -143,6 +149,9 @@ void add_run_command(CLI::App& app) {
                      {"render_size", settings.render_size},
                      {"sigma_start_256", settings.sigma_start_256},
                      {"sigma_end_256", settings.sigma_end_256},
+                     {"coarse_size", settings.coarse_render_size < 0 ? settings.render_size / 2
+                                                                     : settings.coarse_render_size},
+                     {"coarse_at", settings.coarse_fraction},
                      {"keep", settings.keep},
                      {"prune_at", settings.prune_fraction},
                      {"priors", priors ? a->priors : "none (SO(3) spread)"}};

@@ -2,20 +2,20 @@
 
 #include "copvk/optim/pose_metrics.h"
 #include "hit/eigen_pose.h"
-#include "io/triangle_mesh.h"
+#include "hit/object_mesh.h"
 
 namespace copvk::eval {
 
 EvalObject eval_object(const hit::Bundle& bundle) {
   const double unit = bundle.object.metres_per_unit;
-  const io::TriangleMesh mesh = io::load_mesh(bundle.object.mesh);
+  const io::TriangleMesh mesh = hit::object_mesh_metres(bundle);
   EvalObject o;
   o.faces = mesh.faces;
   for (std::size_t i = 0; i < mesh.vertex_count(); ++i) {
     const Eigen::Vector3d p(mesh.vertices[3 * i], mesh.vertices[3 * i + 1],
                             mesh.vertices[3 * i + 2]);
-    o.points.push_back(unit * p);
-    for (int k = 0; k < 3; ++k) o.vertices.push_back(unit * p[k]);
+    o.points.push_back(p);
+    for (int k = 0; k < 3; ++k) o.vertices.push_back(p[k]);
   }
   o.diameter_from_bundle = bundle.object.diameter.has_value();
   o.diameter_m = o.diameter_from_bundle ? *bundle.object.diameter * unit : diameter(o.points);

@@ -7,7 +7,8 @@ add_library(copvk_hit STATIC
   load_bundle.cpp
   published_timelines.cpp
   grasp_timeline.cpp
-  frame_crop.cpp)
+  frame_crop.cpp
+  object_mesh.cpp)
 add_library(copvk::hit ALIAS copvk_hit)
 target_include_directories(copvk_hit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -4,6 +4,7 @@
 
 #include "copvk/engine/error.h"
 #include "copvk/optim/rotation_6d.h"
+#include "copvk/optim/row_major.h"
 
 namespace copvk {
 namespace {
@@ -40,11 +41,7 @@ double PoseParameters::scale() const {
 
 std::vector<std::array<float, 16>> PoseParameters::matrices() const {
   std::vector<std::array<float, 16>> out(frames_);
-  for (std::uint32_t t = 0; t < frames_; ++t) {
-    const Eigen::Matrix4d m = pose(t).matrix();
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) out[t][std::size_t(4 * r + c)] = float(m(r, c));
-  }
+  for (std::uint32_t t = 0; t < frames_; ++t) out[t] = row_major(pose(t));
   return out;
 }
 

@@ -43,7 +43,8 @@ double smoothness(const SolverSettings& settings, std::span<const std::array<flo
 std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
                                        std::span<const SegmentStart> starts,
                                        const SolverSettings& settings,
-                                       const std::function<void(int, double)>& on_step) {
+                                       const std::function<void(int, double)>& on_step,
+                                       const CoarseStage& coarse) {
   if (starts.empty()) fail_input("segment solver: no initialisations");
   if (settings.iterations < 0) fail_input("segment solver: negative iteration count");
   std::vector<Running> runs;
@@ -55,16 +56,26 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     runs.push_back({p, Adam(std::size_t(p.values().size()), settings.adam), p.values()});
   }
 
+  if (coarse.energies && coarse.energies->frames() != energies.frames())
+    fail_input("segment solver: the coarse stage has " + std::to_string(coarse.energies->frames()) +
+               " frames, the segment " + std::to_string(energies.frames()));
+  SegmentWeights coarse_weights = settings.weights;
+  coarse_weights.geometry.stable_grasp_weight *= coarse.geometry_scale;
+  coarse_weights.geometry.physical_weight *= coarse.geometry_scale;
+
   std::vector<std::array<float, 16>> poses;
   std::vector<float> scales;
   for (int step = 0; step < settings.iterations; ++step) {
+    const bool is_coarse = coarse.energies && step < coarse.steps;
+    SegmentEnergies& E = is_coarse ? *coarse.energies : energies;
+    const SegmentWeights& weights = is_coarse ? coarse_weights : settings.weights;
     std::vector<std::size_t> active;
     for (std::size_t k = 0; k < runs.size(); ++k)
       if (!runs[k].diverged && !runs[k].dropped) active.push_back(k);
     if (active.empty()) break;
     if (step == settings.prune_after && settings.keep > 0 && active.size() > settings.keep) {
       batch(runs, active, poses, scales);
-      const std::vector<double> ious = energies.ious(poses, scales);
+      const std::vector<double> ious = E.ious(poses, scales);
       std::vector<std::pair<double, std::size_t>> ranked;
       for (std::size_t a = 0; a < active.size(); ++a) {
         double iou = 0;
@@ -83,9 +94,10 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     }
     batch(runs, active, poses, scales);
     const double along = settings.iterations > 1 ? double(step) / (settings.iterations - 1) : 1;
-    energies.set_sigma(
-        float(settings.sigma_start * std::pow(settings.sigma_end / settings.sigma_start, along)));
-    const SegmentEvaluation e = energies.evaluate(poses, scales, settings.weights);
+    E.set_sigma(
+        float(settings.sigma_start * std::pow(settings.sigma_end / settings.sigma_start, along)) *
+        (is_coarse ? coarse.sigma_scale : 1.0f));
+    const SegmentEvaluation e = E.evaluate(poses, scales, weights);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < active.size(); ++a) {
       Running& r = runs[active[a]];

@@ -56,12 +56,24 @@ struct SolvedStart {
   std::size_t zeroed_gradients = 0;  // non-finite gradient entries taken as 0
 };
 
+// Coarse to fine in render size: the first `steps` steps evaluate on `energies`, the same
+// segment set at a lower render size R_c. The crop's focal length, and so SPEC.md's frame weight
+// lambda_f on the geometric terms, shrinks with R_c; `geometry_scale` = R / R_c gives them their
+// full-size weight back, and `sigma_scale` = (R_c / R)^2 keeps the blur the same fraction of the
+// crop.
+struct CoarseStage {
+  SegmentEnergies* energies = nullptr;
+  int steps = 0;
+  float geometry_scale = 1, sigma_scale = 1;
+};
+
 // Optimises every start together: each step evaluates all energies of the starts still
 // running in one call and updates each by its own Adam. `energies` must have its segment set.
 // `on_step(step, best_total)` is called after each step (progress, interruption).
 std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
                                        std::span<const SegmentStart> starts,
                                        const SolverSettings& settings,
-                                       const std::function<void(int, double)>& on_step = {});
+                                       const std::function<void(int, double)>& on_step = {},
+                                       const CoarseStage& coarse = {});
 
 }  // namespace copvk
