@@ -121,6 +121,39 @@ const char* transition_name(Transition t) {
   return nullptr;
 }
 
+// Unstable Contact is contact: where an unstable segment next to a static one starts with its
+// hand still reaching for the object (or ends with it drawing back), those frames show a resting,
+// untouched object and belong to the static segment. Its boundary moves to the first (last)
+// frame with a ground-truth contact, leaving the unstable segment at least 3 frames.
+std::vector<PlannedSegment> contact_aligned(std::vector<PlannedSegment> segments,
+                                            const std::array<HandTrackOut, 2>& tracks) {
+  constexpr int kMinUnstable = 3;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    PlannedSegment& s = segments[i];
+    if (s.type == hit::SegmentType::Unstable && s.hand) {
+      const json& contacts = tracks[*s.hand == "left" ? 0 : 1].contacts;
+      const auto touching = [&](std::size_t t) { return !contacts[t].empty(); };
+      if (i > 0 && segments[i - 1].type == hit::SegmentType::Static) {
+        int move = 0;
+        while (move < s.frames - kMinUnstable && !touching(first + std::size_t(move))) ++move;
+        segments[i - 1].frames += move;
+        s.frames -= move;
+        first += std::size_t(move);
+      }
+      if (i + 1 < segments.size() && segments[i + 1].type == hit::SegmentType::Static) {
+        const std::size_t last = first + std::size_t(s.frames) - 1;
+        int move = 0;
+        while (move < s.frames - kMinUnstable && !touching(last - std::size_t(move))) ++move;
+        s.frames -= move;
+        segments[i + 1].frames += move;
+      }
+    }
+    first += std::size_t(s.frames) - 1;
+  }
+  return segments;
+}
+
 // object.symmetry (BOP style, metres) for a template that turns onto itself about its vertical
 // axis, else null: a continuous axis, or the half turn.
 json object_symmetry(const io::TriangleMesh& mesh) {
@@ -239,8 +272,9 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
 
   json segments = json::array(), planned = json::array();
   std::size_t first = 0;
-  for (std::size_t i = 0; i < story.segments.size(); ++i) {
-    const auto& s = story.segments[i];
+  const std::vector<PlannedSegment> timeline = contact_aligned(story.segments, tracks);
+  for (std::size_t i = 0; i < timeline.size(); ++i) {
+    const auto& s = timeline[i];
     const std::size_t last = first + std::size_t(s.frames) - 1;
     const json hand = s.hand ? json(*s.hand) : json(nullptr);
     segments.push_back({{"type", hit::segment_type_name(s.type)},
@@ -339,7 +373,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   io::write_text_file_atomic(dir / "synth.json", settings.dump(1) + "\n");
   out.commit();
   summary.frames = F;
-  summary.segments = story.segments.size();
+  summary.segments = timeline.size();
   return summary;
 }
 
