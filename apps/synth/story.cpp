@@ -149,13 +149,19 @@ class Director {
     return {vertices_[3 * i], vertices_[3 * i + 1], vertices_[3 * i + 2]};
   }
 
-  // Whether any of `vertices` (of a mesh posed in the hand frame) is within `reach` of the object.
+  // Whether any of `vertices` (of a mesh posed in the hand frame) is within `reach` of the
+  // object's surface or inside it. Inside is tested on every 4th vertex only: the winding number
+  // costs most of the generator's time, and a finger that has gone in has many vertices inside.
   bool touches(const HandMesh& mesh, const std::vector<std::uint32_t>& vertices,
                const Pose& T_object_from_hand, double reach) const {
-    for (std::uint32_t v : vertices) {
-      const Vector3d p(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
-      if (distance_.within(T_object_from_hand * p, reach)) return true;
-    }
+    const auto at = [&](std::uint32_t v) {
+      return T_object_from_hand *
+             Vector3d(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+    };
+    for (std::uint32_t v : vertices)
+      if (distance_.near_surface(at(v), reach)) return true;
+    for (std::size_t i = 0; i < vertices.size(); i += 4)
+      if (distance_.inside(at(vertices[i]))) return true;
     return false;
   }
 

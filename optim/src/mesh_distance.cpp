@@ -22,6 +22,18 @@ MeshDistance::MeshDistance(std::span<const double> vertices, std::span<const std
     lo_ = lo_.cwiseMin(vertices_[f]);
     hi_ = hi_.cwiseMax(vertices_[f]);
   }
+  for (std::size_t f = 0; f < faces_.size(); f += 3) {
+    const Eigen::Vector3d &a = vertices_[faces_[f]], &b = vertices_[faces_[f + 1]],
+                          &c = vertices_[faces_[f + 2]];
+    face_lo_.push_back(a.cwiseMin(b).cwiseMin(c));
+    face_hi_.push_back(a.cwiseMax(b).cwiseMax(c));
+  }
+}
+
+double MeshDistance::box_distance2(const Eigen::Vector3d& p, std::size_t face) const {
+  const Eigen::Vector3d d =
+      (face_lo_[face] - p).cwiseMax(p - face_hi_[face]).cwiseMax(Eigen::Vector3d::Zero());
+  return d.squaredNorm();
 }
 
 // Ericson, Real-Time Collision Detection, 5.1.5: by the Voronoi region of p.
@@ -51,6 +63,7 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
 double MeshDistance::unsigned_distance(const Eigen::Vector3d& p, Eigen::Vector3d* closest) const {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < faces_.size(); f += 3) {
+    if (box_distance2(p, f / 3) >= best) continue;  // no point of the triangle is nearer
     const Eigen::Vector3d q = closest_point_on_triangle(
         p, vertices_[faces_[f]], vertices_[faces_[f + 1]], vertices_[faces_[f + 2]]);
     const double d = (q - p).squaredNorm();
@@ -87,16 +100,21 @@ double MeshDistance::signed_distance(const Eigen::Vector3d& p) const {
 }
 
 bool MeshDistance::within(const Eigen::Vector3d& p, double threshold) const {
+  return near_surface(p, threshold) || inside(p);
+}
+
+bool MeshDistance::near_surface(const Eigen::Vector3d& p, double threshold) const {
   const Eigen::Vector3d margin = Eigen::Vector3d::Constant(threshold);
   if (((p - margin).array() > hi_.array()).any() || ((p + margin).array() < lo_.array()).any())
     return false;
   const double t2 = threshold * threshold;
   for (std::size_t f = 0; f < faces_.size(); f += 3) {
+    if (box_distance2(p, f / 3) > t2) continue;
     const Eigen::Vector3d q = closest_point_on_triangle(
         p, vertices_[faces_[f]], vertices_[faces_[f + 1]], vertices_[faces_[f + 2]]);
     if ((q - p).squaredNorm() <= t2) return true;
   }
-  return inside(p);
+  return false;
 }
 
 }  // namespace copvk

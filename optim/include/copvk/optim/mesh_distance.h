@@ -22,11 +22,17 @@ class MeshDistance {
   double signed_distance(const Eigen::Vector3d& p) const;
   // Whether the signed distance is at most `threshold` (>= 0), without computing it exactly.
   bool within(const Eigen::Vector3d& p, double threshold) const;
+  // Whether the unsigned distance is at most `threshold`.
+  bool near_surface(const Eigen::Vector3d& p, double threshold) const;
 
  private:
+  // Squared distance from p to the bounding box of triangle `face`: a lower bound on its distance.
+  double box_distance2(const Eigen::Vector3d& p, std::size_t face) const;
+
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::uint32_t> faces_;
   Eigen::Vector3d lo_, hi_;
+  std::vector<Eigen::Vector3d> face_lo_, face_hi_;  // per triangle
 };
 
 // The closest point of triangle (a, b, c) to p.
