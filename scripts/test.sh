@@ -4,9 +4,10 @@
 # Then builds the tests again with AddressSanitizer and UndefinedBehaviorSanitizer
 # (build-sanitize/) and runs them there: leak checks on the tests that touch no Vulkan driver
 # (the loader and drivers leak at unload, outside copvk), every other check on all of them. The
-# command-line scripts (cli, cli_data) and three generator cases that only generate more bundles
-# of code the other generator cases already run (noise, determinism, published timeline shapes)
-# run once, in the Release build, to keep the suite within CI's 20 minutes; the sanitizer build keeps line tables only (-g1): full debug information
+# command-line scripts (cli, cli_data), three generator cases that only generate more bundles
+# of code the other generator cases already run (noise, determinism, published timeline shapes),
+# the eq. 1 search over generated timelines and the dense-mesh render (its work is in the
+# driver, which the sanitizers do not see) run once, in the Release build, to keep the suite within CI's 20 minutes; the sanitizer build keeps line tables only (-g1): full debug information
 # took a test file 60 s to compile under the sanitizers, line tables 35 s, and stack traces
 # still name files and lines.
 set -euo pipefail
@@ -21,6 +22,6 @@ cmake --build build-sanitize -j "$(nproc)" --target copvk_tests
 export UBSAN_OPTIONS=print_stacktrace=1
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 \
   ctest --output-on-failure -j "$(nproc)" \
-  -E "^(spirv_val|find_package|cli|cli_data|synth: noise moves.*|synth: the same seed.*|data:synth: timelines sampled.*)$")
+  -E "^(spirv_val|find_package|cli|cli_data|synth: noise moves.*|synth: the same seed.*|data:synth: timelines sampled.*|grasps: eq. 1 finds.*|a dense mesh with more than.*)$")
 ASAN_OPTIONS=detect_leaks=1 COPVK_VALIDATION=1 \
   build-sanitize/tests/copvk_tests "[io],[hit],[results]"
