@@ -1,4 +1,5 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(meshoptimizer REQUIRED)
 add_library(copvk_optim STATIC
   src/mesh_normals.cpp
   src/rotation_6d.cpp
@@ -18,12 +19,14 @@ add_library(copvk_optim STATIC
   src/pose_parameters.cpp
   src/segment_solver.cpp
   src/temporal_smoothness.cpp
-  src/mesh_symmetry.cpp)
+  src/mesh_symmetry.cpp
+  src/mesh_simplification.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(copvk_optim PUBLIC copvk::engine Eigen3::Eigen)
+target_link_libraries(copvk_optim PUBLIC copvk::engine Eigen3::Eigen
+  PRIVATE meshoptimizer::meshoptimizer)
 target_compile_options(copvk_optim PRIVATE -Wall -Wextra)
 set_target_properties(copvk_optim PROPERTIES EXPORT_NAME optim OUTPUT_NAME copvk_optim)
 install(TARGETS copvk_optim EXPORT copvkTargets

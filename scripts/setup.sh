@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
-  libglm-dev libeigen3-dev libtinygltf-dev libopenimageio-dev
+  libglm-dev libeigen3-dev libtinygltf-dev libopenimageio-dev libmeshoptimizer-dev
   catch2 libcli11-dev nlohmann-json3-dev
   zlib1g-dev python3-numpy python3-scipy
 )

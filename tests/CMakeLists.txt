@@ -43,7 +43,8 @@ add_executable(copvk_tests
   test_segment_solver.cpp
   test_cop_run.cpp
   test_temporal_smoothness.cpp
-  test_mesh_symmetry.cpp)
+  test_mesh_symmetry.cpp
+  test_mesh_simplification.cpp)
 # engine/src for unit tests of internal pieces (tile_layout.h).
 target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)

@@ -245,11 +245,17 @@ TEST_CASE(
   cop::CopSettings settings = resting_object_settings();
   REQUIRE(settings.coarse_render_size == -1);  // the default: half the render size
   REQUIRE(settings.coarse_fraction == 0.75);
+  REQUIRE(settings.coarse_mesh_fraction == 0.25);
   const cop::CopResult r = cop::run_cop(test::context(), b, settings);
   const auto poses = results::complete_poses(b, cop::pose_samples(r));
   const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
   INFO("ADD " << *m.segments[0].add_m << " m of a " << m.diameter_m << " m object");
   CHECK((*m.segments[0].add_success)[2]);
+  // The coarse steps drew the simplified mesh.
+  const std::size_t faces = io::load_mesh(b.object.mesh).faces.size() / 3;
+  CHECK(r.coarse_faces > 0);
+  CHECK(r.coarse_faces * 2 < faces);
+  CHECK(r.coarse_mesh_error <= settings.coarse_mesh_error);
   settings.coarse_render_size = 96;
   CHECK_THROWS_WITH(cop::run_cop(test::context(), b, settings),
                     Catch::Contains("must be below the render size 96"));

@@ -7,6 +7,7 @@
 #include "cop/initialisations.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/mesh_simplification.h"
 #include "hit/object_mesh.h"
 
 namespace copvk::cop {
@@ -105,6 +106,14 @@ std::optional<Method> method_from_name(const std::string& name) {
   return std::nullopt;
 }
 
+std::string method_names() {
+  std::string out;
+  const std::size_t n = std::size(kMethodNames);
+  for (std::size_t i = 0; i < n; ++i)
+    out += std::string(i == 0 ? "" : i + 1 == n ? " or " : ", ") + kMethodNames[i].second;
+  return out;
+}
+
 std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Order order) {
   const std::size_t N = b.segments.size();
   std::vector<std::size_t> out;
@@ -141,6 +150,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   SegmentEnergies energies(context, object.mesh, render);
   std::optional<SegmentEnergies> coarse_energies;
   CoarseStage coarse;
+  CopResult result;
   const int coarse_size = c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
   if (coarse_size > 0) {
     if (coarse_size >= c.render_size)
@@ -148,14 +158,18 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
                  " must be below the render size " + std::to_string(c.render_size));
     RenderSettings coarse_render = render;
     coarse_render.width = coarse_render.height = std::uint32_t(coarse_size);
-    coarse_energies.emplace(context, object.mesh, coarse_render);
+    const SimplifiedMesh coarse_mesh =
+        simplified_mesh(object.mesh, c.coarse_mesh_fraction, c.coarse_mesh_error);
+    result.coarse_faces = coarse_mesh.mesh.faces.size() / 3;
+    result.coarse_vertices = coarse_mesh.mesh.vertices.size() / 3;
+    result.coarse_mesh_error = coarse_mesh.error;
+    coarse_energies.emplace(context, coarse_mesh.mesh, coarse_render);
     coarse.energies = &*coarse_energies;
     coarse.steps = int(c.coarse_fraction * c.iterations);
     coarse.geometry_scale = float(c.render_size) / float(coarse_size);
     coarse.sigma_scale = 1 / (coarse.geometry_scale * coarse.geometry_scale);
   }
 
-  CopResult result;
   result.scale_optimised =
       c.scale == ScaleMode::Optimise ||
       (c.scale == ScaleMode::Auto && !(b.ground_truth && !b.ground_truth->object_mesh));
@@ -164,6 +178,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   result.segments.resize(b.segments.size());
   for (std::size_t i = 0; i < b.segments.size(); ++i)
     result.segments[i].input = segment_input(b, b.segments[i], c.frames, c.render_size);
+  std::vector<std::optional<SegmentFrames>> coarse_inputs(b.segments.size());  // on first visit
 
   std::optional<std::size_t> previous;
   for (std::size_t v = 0; v < result.visits.size(); ++v) {
@@ -188,8 +203,11 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
     }
     const auto begin = std::chrono::steady_clock::now();
     energies.set_segment(solved.input.energies);
-    if (coarse_energies)
-      coarse_energies->set_segment(segment_input(b, seg, c.frames, coarse_size).energies);
+    if (coarse_energies) {
+      std::optional<SegmentFrames>& frames = coarse_inputs[si];
+      if (!frames) frames = segment_input(b, seg, c.frames, coarse_size).energies;
+      coarse_energies->set_segment(*frames);
+    }
     const SolverSettings settings =
         solver_settings(c, seg.type, result.scale_optimised, solved.input, moments);
     const auto ran = solve_segment(

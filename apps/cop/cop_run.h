@@ -30,6 +30,8 @@ enum class Method {
 // "cop", "cop-noprop", "dynamic", "rigid", "homan".
 const char* method_name(Method method);
 std::optional<Method> method_from_name(const std::string& name);
+// Every method's name, for messages: "cop, cop-noprop, dynamic, rigid or homan".
+std::string method_names();
 
 enum class Select { Iou, Mask };  // the best initialisation: highest mean IoU, lowest E_mask
 enum class Order { Circle, Forward };
@@ -62,6 +64,12 @@ struct CopSettings {
   // grasps at R = 256 it took 86-101 s down to 55-66 s at the same ADD (docs/benchmarks.md).
   int coarse_render_size = -1;
   double coarse_fraction = 0.75;
+  // The coarse stage draws and weighs a simplified mesh: coarse_mesh_fraction of the faces
+  // (1: the full mesh), fewer where that would move the surface by more than coarse_mesh_error
+  // of the mesh's extent. A silhouette's cost grows with the faces drawn, E_SG's with the
+  // vertices; the fine steps use the full mesh.
+  double coarse_mesh_fraction = 0.25;
+  double coarse_mesh_error = 0.02;
   // HOMan's weight on the mean squared vertex displacement (m^2) between consecutive frames.
   double lambda_smooth = 2000;
 };
@@ -86,7 +94,9 @@ struct CopResult {
   std::vector<SolvedSegment> segments;
   std::vector<std::size_t> visits;  // segment indices in the order solved
   bool scale_optimised = true;
-  int iterations = 0;  // per visit
+  int iterations = 0;                                 // per visit
+  std::size_t coarse_faces = 0, coarse_vertices = 0;  // the coarse stage's mesh (0: none)
+  double coarse_mesh_error = 0;                       // its deviation, relative to the extent
 };
 
 // The segments in the order they are solved: Circle starts at the longest static segment (the

@@ -6,6 +6,10 @@
 #include "interrupt.h"
 
 namespace copvk::cli {
+inline double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
 // Median wall time of `repeat` runs of f, in milliseconds; stops between runs on Ctrl-C.
 template <class F>
 double median_ms(int repeat, F&& f) {

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "bench_timing.h"
 #include "commands.h"
 #include "cop/cop_run.h"
 #include "cop/grasp_priors_file.h"
@@ -38,8 +39,7 @@ std::vector<cop::Method> parse_methods(const std::string& list) {
   std::stringstream in(list);
   for (std::string name; std::getline(in, name, ',');) {
     const auto m = cop::method_from_name(name);
-    if (!m)
-      fail_input("--methods: \"" + name + "\": expected cop, cop-noprop, dynamic, rigid or homan");
+    if (!m) fail_input("--methods: \"" + name + "\": expected " + cop::method_names());
     out.push_back(*m);
   }
   if (out.empty()) fail_input("--methods: expected at least one method");
@@ -54,10 +54,6 @@ std::optional<fs::path> data_path(const std::string& option, const std::string& 
   if (value.empty()) return std::nullopt;
   if (!fs::exists(value)) fail_input(option + " " + value + ": no such file or directory");
   return fs::path(value);
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 }  // namespace
@@ -95,6 +91,9 @@ void add_hitbench_command(CLI::App& app) {
       ->check(CLI::Range(16, 1024));
   cmd->add_option("--keep", a->settings.keep,
                   "Initialisations kept after 20 % of the steps (0: all run to the end)");
+  cmd->add_option("--coarse-mesh", a->settings.coarse_mesh_fraction,
+                  "Fraction of the object's faces the coarse steps keep (1: the full mesh)")
+      ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
   cmd->callback([a] {
     const auto methods = parse_methods(a->methods);

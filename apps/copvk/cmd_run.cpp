@@ -3,6 +3,7 @@
 #include <iostream>
 #include <map>
 
+#include "bench_timing.h"
 #include "commands.h"
 #include "cop/cop_run.h"
 #include "cop/grasp_priors_file.h"
@@ -35,10 +36,6 @@ struct RunArgs {
                            priors = COPVK_DEFAULT_PRIORS, device, progress = "auto";
   cop::CopSettings settings;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 }  // namespace
 
@@ -80,6 +77,9 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--coarse-at", s.coarse_fraction, "Fraction of the steps rendered coarse")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--coarse-mesh", s.coarse_mesh_fraction,
+                  "Fraction of the object's faces the coarse steps keep (1: the full mesh)")
+      ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--keep", s.keep,
                   "Initialisations kept after --prune-at of the steps (0: all run to the end)");
   cmd->add_option("--prune-at", s.prune_fraction, "Fraction of the steps before dropping")
@@ -92,9 +92,7 @@ void add_run_command(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     cop::CopSettings settings = a->settings;
     const auto method = cop::method_from_name(a->method);
-    if (!method)
-      fail_input("--method \"" + a->method +
-                 "\": expected cop, cop-noprop, dynamic, rigid or homan");
+    if (!method) fail_input("--method \"" + a->method + "\": expected " + cop::method_names());
     settings.method = *method;
     settings.select = parse_choice<cop::Select>(
         "--select", a->select, {{"iou", cop::Select::Iou}, {"mask", cop::Select::Mask}});
@@ -152,6 +150,10 @@ void add_run_command(CLI::App& app) {
                      {"coarse_size", settings.coarse_render_size < 0 ? settings.render_size / 2
                                                                      : settings.coarse_render_size},
                      {"coarse_at", settings.coarse_fraction},
+                     {"coarse_mesh", settings.coarse_mesh_fraction},
+                     {"coarse_faces", result.coarse_faces},
+                     {"coarse_vertices", result.coarse_vertices},
+                     {"coarse_mesh_error", result.coarse_mesh_error},
                      {"keep", settings.keep},
                      {"prune_at", settings.prune_fraction},
                      {"priors", priors ? a->priors : "none (SO(3) spread)"}};
