@@ -151,14 +151,15 @@ void add_hitbench_command(CLI::App& app) {
     std::snprintf(line, sizeof line,
                   "%zu timelines from seed %llu, noise %s, %d frames each; objects: %s; "
                   "timeline shapes: %s; priors: %s. Per segment: %zu frames, %d steps, R = %d "
-                  "(the first 75 %% of the steps at R / 2), "
+                  "(the first 75 %% of the steps at R / 2 on %.0f %% of the object's faces), "
                   "%zu initialisations kept after 20 %% of the steps. "
                   "Device: %s.",
                   hits.size(), static_cast<unsigned long long>(set.seed), a->noise.c_str(),
                   set.frames, set.objects ? set.objects->string().c_str() : "generated",
                   set.timelines ? set.timelines->string().c_str() : "the generator's default",
                   priors_file.empty() ? "SO(3) spread" : priors_file.c_str(), c.frames,
-                  c.iterations, c.render_size, c.keep, context.device_info().name.c_str());
+                  c.iterations, c.render_size, 100 * c.coarse_mesh_fraction, c.keep,
+                  context.device_info().name.c_str());
     const nlohmann::json settings = {{"hits", hits.size()},
                                      {"seed", set.seed},
                                      {"noise", a->noise},
@@ -170,6 +171,7 @@ void add_hitbench_command(CLI::App& app) {
                                      {"frames", c.frames},
                                      {"iters", c.iterations},
                                      {"render_size", c.render_size},
+                                     {"coarse_mesh", c.coarse_mesh_fraction},
                                      {"keep", c.keep},
                                      {"device", context.device_info().name}};
     const std::string markdown = hitbench::bench_markdown(hits, results, line);
