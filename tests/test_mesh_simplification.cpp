@@ -83,11 +83,17 @@ TEST_CASE("mesh simplification stops at its error bound and leaves a full fracti
   CHECK(strict.mesh.faces.size() > loose.mesh.faces.size());
 }
 
-TEST_CASE("mesh simplification rejects a non-positive fraction and missing normals",
+TEST_CASE("mesh simplification rejects bad fractions, bounds, faces and normals",
           "[optim][errors]") {
   ObjectMesh full = generated("bowl");
   CHECK_THROWS_WITH(simplified_mesh(full, 0.0, 0.02),
                     Catch::Contains("face fraction") && Catch::Contains("above 0"));
+  CHECK_THROWS_WITH(simplified_mesh(full, 0.25, -1.0),
+                    Catch::Contains("error bound") && Catch::Contains(">= 0"));
+  ObjectMesh broken = full;
+  broken.faces[7] = static_cast<std::uint32_t>(full.vertices.size() / 3);
+  CHECK_THROWS_WITH(simplified_mesh(broken, 0.25, 0.02),
+                    Catch::Contains("face 2 refers to vertex"));
   full.normals.resize(full.normals.size() - 3);
   CHECK_THROWS_WITH(simplified_mesh(full, 0.25, 0.02),
                     Catch::Contains("normals for") && Catch::Contains("one per vertex"));

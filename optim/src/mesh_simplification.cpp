@@ -2,6 +2,7 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -14,7 +15,14 @@ SimplifiedMesh simplified_mesh(const ObjectMesh& mesh, double face_fraction, dou
   if (!(face_fraction > 0))
     fail_input("mesh simplification: face fraction " + std::to_string(face_fraction) +
                "; expected a number above 0");
+  if (!(std::isfinite(max_error) && max_error >= 0))
+    fail_input("mesh simplification: error bound " + std::to_string(max_error) +
+               "; expected a finite number >= 0");
   const std::size_t vertices = mesh.vertices.size() / 3;
+  for (std::size_t i = 0; i < mesh.faces.size(); ++i)
+    if (mesh.faces[i] >= vertices)
+      fail_input("mesh simplification: face " + std::to_string(i / 3) + " refers to vertex " +
+                 std::to_string(mesh.faces[i]) + "; the mesh has " + std::to_string(vertices));
   if (mesh.normals.size() != mesh.vertices.size())
     fail_input("mesh simplification: " + std::to_string(mesh.normals.size() / 3) + " normals for " +
                std::to_string(vertices) + " vertices; expected one per vertex");
