@@ -8,9 +8,9 @@
 # of code the other generator cases already run (noise, determinism, published timeline shapes),
 # the eq. 1 search over generated timelines and the dense-mesh render (its cost is the host
 # reference over 70,000 faces, code the other renderer cases run under the sanitizers too) run
-# once, in the Release build, to keep the suite within CI's 20 minutes; the sanitizer build keeps line tables only (-g1): full debug information
-# took a test file 60 s to compile under the sanitizers, line tables 35 s, and stack traces
-# still name files and lines.
+# once, in the Release build, to keep the suite within CI's 20 minutes; the sanitizer build
+# keeps line tables only (-g1): full debug information took a test file 60 s to compile under
+# the sanitizers, line tables 35 s, and stack traces still name files and lines.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
