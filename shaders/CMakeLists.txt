@@ -4,6 +4,8 @@ set(COPVK_SHADERS
   face_setup
   bin_count
   bin_fill
+  bin_sort_step
+  bin_order
   scan_reduce
   scan_blocks
   scan_apply

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <utility>
 
@@ -25,6 +26,14 @@ double max_abs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
   return m;
+}
+
+// How many elements differ in any bit (the sizes must match).
+std::size_t differing(const std::vector<float>& a, const std::vector<float>& b) {
+  REQUIRE(a.size() == b.size());
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) n += std::memcmp(&a[i], &b[i], sizeof(float)) != 0;
+  return n;
 }
 
 struct Case {
@@ -245,4 +254,35 @@ TEST_CASE("object-frame gradients match finite differences of the object vertice
     ++compared;
   }
   CHECK(compared >= int(mesh.vertices.size()) * 3 / 4);
+}
+
+// Binning workgroups run in any order on lavapipe's threads as on a GPU's cores. In a triangle
+// soup a tile's faces come from many workgroups: the tile lists, and so the products and sums
+// over them, must still come out the same every time.
+TEST_CASE("silhouettes and mask-loss gradients repeat bit for bit across calls", "[backward]") {
+  test::Mesh mesh = test::triangle_soup(1200, 5);
+  std::mt19937 rng(31);
+  RenderSettings s;
+  s.width = 128;
+  s.height = 128;
+  SilhouetteRenderer renderer(test::context(), mesh.vertices, mesh.faces, s);
+  std::vector<View> views, targets_from;
+  for (int b = 0; b < 4; ++b) {
+    views.push_back(test::random_view(rng, 3.0f, 80.0f, s.width, s.height));
+    targets_from.push_back(test::random_view(rng, 3.0f, 80.0f, s.width, s.height));
+  }
+  const std::vector<float> target = renderer.render(targets_from);
+  std::vector<std::uint8_t> labels(target.size());
+  for (std::size_t i = 0; i < target.size(); ++i)
+    labels[i] = i % 7 == 0 ? 2 : target[i] > 0.5f ? 1 : 0;
+  const MaskTargets prepared = renderer.prepare_targets(labels);
+  const auto first = renderer.mask_loss(views, prepared, MaskLossKind::Normalized, true);
+  REQUIRE(max_abs(std::vector<double>(first.grad_vertices.begin(), first.grad_vertices.end())) > 0);
+  for (int repeat = 0; repeat < 4; ++repeat) {
+    const auto again = renderer.mask_loss(views, prepared, MaskLossKind::Normalized, true);
+    INFO("repeat " << repeat);
+    CHECK(differing(again.loss, first.loss) == 0);
+    CHECK(differing(again.silhouettes, first.silhouettes) == 0);
+    CHECK(differing(again.grad_vertices, first.grad_vertices) == 0);
+  }
 }

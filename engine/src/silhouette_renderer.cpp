@@ -24,6 +24,11 @@ struct RasterParams {
 };
 static_assert(sizeof(RasterParams) == 32);
 
+// Mirrors the push constants of shaders/bin_sort_step.comp.
+struct SortStep {
+  std::uint32_t block_log2, distance_log2;
+};
+
 // Mirrors shaders/scan_params.glsl.
 struct ScanParams {
   std::uint32_t n, n_blocks, result_index;
@@ -33,14 +38,15 @@ constexpr std::uint32_t kThreads = 256;
 constexpr std::uint32_t kMaxTileRowsWork = 16384;  // tiles one binning invocation may visit
 constexpr std::uint32_t kMaxIncidencePiece = 2048;
 constexpr std::uint32_t kViewFloats = 24;
-constexpr float kCutoffProbability = 1e-4f;  // SPEC.md: outside faces below this are skipped
+constexpr std::uint32_t kRankedListLength = 1024;  // mirrors shaders/list_order.glsl
+constexpr float kCutoffProbability = 1e-4f;        // SPEC.md: outside faces below this are skipped
 
 enum class Job { Forward, MaskLoss, GradImage };
 
 // Texel formats of the read-only bindings (shaders declare them as samplerBuffer/usamplerBuffer).
 constexpr VkFormat kF1 = VK_FORMAT_R32_SFLOAT, kF2 = VK_FORMAT_R32G32_SFLOAT,
                    kF4 = VK_FORMAT_R32G32B32A32_SFLOAT, kU1 = VK_FORMAT_R32_UINT,
-                   kU4 = VK_FORMAT_R32G32B32A32_UINT;
+                   kU2 = VK_FORMAT_R32G32_UINT, kU4 = VK_FORMAT_R32G32B32A32_UINT;
 
 std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
   return static_cast<std::uint32_t>((a + b - 1) / b);
@@ -67,8 +73,8 @@ struct SilhouetteRenderer::Impl {
 
   Buffer vertices, faces, pieces, incidence, vertex_pieces;
 
-  ComputePipeline project, face_setup, bin_count, bin_fill, scan_reduce, scan_blocks, scan_apply,
-      loss_reduce, face_gradients, vertex_gradients, dispatch_args;
+  ComputePipeline project, face_setup, bin_count, bin_fill, bin_sort_step, bin_order, scan_reduce,
+      scan_blocks, scan_apply, loss_reduce, face_gradients, vertex_gradients, dispatch_args;
   std::map<std::pair<std::string, std::vector<std::uint32_t>>, std::unique_ptr<ComputePipeline>>
       variants;
   CommandStream stream;
@@ -98,6 +104,9 @@ struct SilhouetteRenderer::Impl {
         bin_count(c, "bin_count", 4, sizeof(RasterParams), spec, {{0, kF4}, {1, kU4}}),
         bin_fill(c, "bin_fill", 6, sizeof(RasterParams), spec,
                  {{0, kF4}, {1, kU4}, {2, kU1}, {4, kU1}}),
+        bin_sort_step(c, "bin_sort_step", 4, sizeof(SortStep), {}, {{0, kU1}, {1, kU1}, {2, kU2}}),
+        bin_order(c, "bin_order", 5, sizeof(RasterParams), spec,
+                  {{0, kU2}, {1, kU1}, {2, kF4}, {4, kU1}}),
         scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams), {}, {{0, kU1}}),
         scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
         scan_apply(c, "scan_apply", 3, sizeof(ScanParams), {}, {{1, kU1}, {2, kU1}}),
@@ -105,7 +114,7 @@ struct SilhouetteRenderer::Impl {
         face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec, {{0, kU1}, {1, kF4}}),
         vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec,
                          {{0, kU4}, {1, kU1}, {2, kU1}, {3, kF2}, {5, kF4}, {6, kF4}, {8, kF4}}),
-        dispatch_args(c, "dispatch_args", 2, 0, spec),
+        dispatch_args(c, "dispatch_args", 4, sizeof(std::uint32_t), spec),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
     for (std::uint32_t i = 0; i < nv; ++i) {
@@ -156,7 +165,7 @@ struct SilhouetteRenderer::Impl {
     return variant("raster_backward", 9, {grad_from_image},
                    {{0, kU1}, {1, kF4}, {2, kF1}, {3, kU1}, {4, kF4}, {5, kF1}, {8, kU1}});
   }
-  const ComputePipeline& tile_classify() { return variant("tile_classify", 2, {}, {{0, kU1}}); }
+  const ComputePipeline& tile_classify() { return variant("tile_classify", 3, {}, {{0, kU1}}); }
 
   const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
     Buffer& b = pool[name];
@@ -211,6 +220,23 @@ struct SilhouetteRenderer::Impl {
     stream.dispatch(scan_blocks, {&sums, &maxima, &data, &results}, &sp, 1);
     dispatch_threads(scan_apply, {&data, &sums, &data}, &sp, std::uint64_t(sp.n_blocks) * kThreads,
                      kThreads);
+  }
+
+  // Sorts the keys of every list longer than kRankedListLength by face: bitonic merges of
+  // blocks of 2, 4, ..., `padded` keys, each a first step that pairs a block's ends and then
+  // steps at halving distances, every step one dispatch over all long lists.
+  void sort_long_lists(std::uint32_t padded, const Buffer& tile_offset, const Buffer& long_tiles,
+                       const Buffer& tile_keys, const Buffer& long_args) {
+    for (std::uint32_t block_log2 = 1; (1u << block_log2) <= padded; ++block_log2) {
+      SortStep first{block_log2, 0};
+      stream.dispatch_indirect(bin_sort_step, {&tile_offset, &long_tiles, &tile_keys, &tile_keys},
+                               &first, long_args);
+      for (std::uint32_t distance_log2 = block_log2 - 1; distance_log2-- > 0;) {
+        SortStep next{0, distance_log2};
+        stream.dispatch_indirect(bin_sort_step, {&tile_offset, &long_tiles, &tile_keys, &tile_keys},
+                                 &next, long_args);
+      }
+    }
   }
 
   void add_timings() {
@@ -385,6 +411,7 @@ struct SilhouetteRenderer::Impl {
 
     const Buffer& tile_cursor = buffer("tile_cursor", std::size_t(tiles) * 4, MemoryUse::Device);
     const Buffer& tile_list = buffer("tile_list", entries * 32, MemoryUse::Device);
+    const Buffer& tile_keys = buffer("tile_keys", entries * 8, MemoryUse::Device);
     const Buffer& transmit = buffer("transmit", px * 4, MemoryUse::Device);
     const std::uint32_t passes =
         std::max<std::uint32_t>(1, div_up(max_list, settings.max_list_pass));
@@ -394,9 +421,6 @@ struct SilhouetteRenderer::Impl {
     const bool fused = job == Job::MaskLoss && passes == 1;
     stream.begin();
     stream.fill(tile_cursor, 0, std::size_t(tiles) * 4);
-    dispatch_threads(
-        bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_list},
-        &p, face_slots, kThreads);
     const Buffer& labels = buffer("labels", std::size_t(tiles) * tile.lanes * 4, MemoryUse::Upload);
     // Written by the host with every tile's loss partials for S = 0, then by the raster passes for
     // the tiles they cover.
@@ -411,13 +435,29 @@ struct SilhouetteRenderer::Impl {
       for (std::uint32_t i = 0; i < tiles; ++i)
         partials[2 * i] = partials[2 * i + 1] = float(objects[i]);
     }
-    // Raster passes run, dispatched indirectly, over the tiles with non-empty lists only.
+    // The lists are put in order, and raster passes run, dispatched indirectly, over the tiles
+    // with non-empty lists only.
     const Buffer& active = buffer("active_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
     const Buffer& args = buffer("dispatch_args", 16, MemoryUse::Device);
-    stream.fill(active, 0, 4);  // the count; the list is written up to it
+    const Buffer& long_tiles =
+        buffer("long_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
+    const Buffer& long_args = buffer("long_dispatch_args", 16, MemoryUse::Device);
+    stream.fill(active, 0, 4);  // the counts; the lists are written up to them
+    stream.fill(long_tiles, 0, 4);
     if (want_silhouettes) stream.fill(transmit, 0x3f800000u, px * 4);  // 1 - S = 1 where nothing is
-    dispatch_threads(tile_classify(), {&tile_offset, &active}, &p, tiles, kThreads);
-    stream.dispatch(dispatch_args, {&active, &args}, nullptr, 1);
+    dispatch_threads(tile_classify(), {&tile_offset, &active, &long_tiles}, &p, tiles, kThreads);
+    // A bitonic sort of lists up to `padded` long, its comparator pairs over x.
+    std::uint32_t padded = 1;
+    while (padded < max_list) padded *= 2;
+    const std::uint32_t pair_groups = div_up(std::max<std::uint32_t>(padded / 2, 1), kThreads);
+    stream.dispatch(dispatch_args, {&active, &args, &long_tiles, &long_args}, &pair_groups, 1);
+    dispatch_threads(
+        bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_keys},
+        &p, face_slots, kThreads);
+    if (max_list > kRankedListLength)
+      sort_long_lists(padded, tile_offset, long_tiles, tile_keys, long_args);
+    stream.dispatch_indirect(bin_order, {&tile_keys, &tile_offset, &face_data, &tile_list, &active},
+                             &p, args);
     const Buffer* loss_out = nullptr;
     const Buffer* grad_out = nullptr;
     const Buffer* status = nullptr;
