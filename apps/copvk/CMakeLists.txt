@@ -24,6 +24,7 @@ add_executable(copvk
   cmd_import_hot3d_sample.cpp
   cmd_eval.cpp
   cmd_run.cpp
+  solver_options.cpp
   cmd_priors.cpp
   cmd_hitbench.cpp)
 target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop copvk::hitbench CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -18,6 +18,7 @@
 #include "io/atomic_file.h"
 #include "results/poses_file.h"
 #include "results/run_files.h"
+#include "solver_options.h"
 
 namespace copvk::cli {
 namespace {
@@ -31,7 +32,7 @@ struct HitbenchArgs {
   std::string out = "hitbench", methods = "cop,cop-noprop,dynamic,rigid,homan", noise = "low",
               objects = "default", timelines = "default", priors = "default", device;
   hitbench::BenchSetOptions set;
-  cop::CopSettings settings;
+  SolverOptions solver;
 };
 
 std::vector<cop::Method> parse_methods(const std::string& list) {
@@ -84,19 +85,11 @@ void add_hitbench_command(CLI::App& app) {
   cmd->add_option("--priors", a->priors,
                   "Stable-grasp priors (default: the shipped ones with CAD templates, the SO(3) "
                   "spread with generated objects)");
-  cmd->add_option("--iters", a->settings.iterations, "Adam steps per segment visit")
-      ->check(CLI::Range(0, 100000));
-  cmd->add_option("--frames", a->settings.frames, "Frames sampled per segment");
-  cmd->add_option("--render-size", a->settings.render_size, "Crop render size R")
-      ->check(CLI::Range(16, 1024));
-  cmd->add_option("--keep", a->settings.keep,
-                  "Initialisations kept after 20 % of the steps (0: all run to the end)");
-  cmd->add_option("--coarse-mesh", a->settings.coarse_mesh_fraction,
-                  "Fraction of the object's faces the coarse steps keep (1: the full mesh)")
-      ->check(CLI::Range(0.01, 1.0));
+  add_solver_options(*cmd, a->solver);
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
   cmd->callback([a] {
     const auto methods = parse_methods(a->methods);
+    const cop::CopSettings solver = a->solver.parsed();
     hitbench::BenchSetOptions set = a->set;
     set.noise = synth::parse_noise_level(a->noise);
     set.objects = data_path("--objects", a->objects, kSharedObjects);
@@ -123,7 +116,7 @@ void add_hitbench_command(CLI::App& app) {
     for (cop::Method m : methods) {
       hitbench::MethodResult r;
       r.method = cop::method_name(m);
-      cop::CopSettings settings = a->settings;
+      cop::CopSettings settings = solver;
       settings.method = m;
       settings.priors = priors ? &*priors : nullptr;
       for (std::size_t i = 0; i < hits.size(); ++i) {
@@ -146,34 +139,33 @@ void add_hitbench_command(CLI::App& app) {
       results.push_back(std::move(r));
     }
 
-    const auto& c = a->settings;
-    char line[512];
+    const auto& c = a->solver.settings;
+    const int coarse_size = c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
+    char line[640];
     std::snprintf(line, sizeof line,
                   "%zu timelines from seed %llu, noise %s, %d frames each; objects: %s; "
                   "timeline shapes: %s; priors: %s. Per segment: %zu frames, %d steps, R = %d "
-                  "(the first 75 %% of the steps at R / 2 on %.0f %% of the object's faces), "
-                  "%zu initialisations kept after 20 %% of the steps. "
-                  "Device: %s.",
+                  "(the first %.0f %% of the steps at R = %d on %.0f %% of the object's faces), "
+                  "%zu initialisations kept after %.0f %% of the steps; best start by %s, "
+                  "segments visited in %s order. Device: %s.",
                   hits.size(), static_cast<unsigned long long>(set.seed), a->noise.c_str(),
                   set.frames, set.objects ? set.objects->string().c_str() : "generated",
                   set.timelines ? set.timelines->string().c_str() : "the generator's default",
                   priors_file.empty() ? "SO(3) spread" : priors_file.c_str(), c.frames,
-                  c.iterations, c.render_size, 100 * c.coarse_mesh_fraction, c.keep,
+                  c.iterations, c.render_size, coarse_size > 0 ? 100 * c.coarse_fraction : 0.0,
+                  coarse_size, 100 * c.coarse_mesh_fraction, c.keep, 100 * c.prune_fraction,
+                  a->solver.select.c_str(), a->solver.order.c_str(),
                   context.device_info().name.c_str());
-    const nlohmann::json settings = {{"hits", hits.size()},
-                                     {"seed", set.seed},
-                                     {"noise", a->noise},
-                                     {"length", set.frames},
-                                     {"image_scale", set.image_scale},
-                                     {"objects", set.objects ? set.objects->string() : ""},
-                                     {"timelines", set.timelines ? set.timelines->string() : ""},
-                                     {"priors", priors_file},
-                                     {"frames", c.frames},
-                                     {"iters", c.iterations},
-                                     {"render_size", c.render_size},
-                                     {"coarse_mesh", c.coarse_mesh_fraction},
-                                     {"keep", c.keep},
-                                     {"device", context.device_info().name}};
+    nlohmann::json settings = a->solver.to_json();
+    settings.update({{"hits", hits.size()},
+                     {"seed", set.seed},
+                     {"noise", a->noise},
+                     {"length", set.frames},
+                     {"image_scale", set.image_scale},
+                     {"objects", set.objects ? set.objects->string() : ""},
+                     {"timelines", set.timelines ? set.timelines->string() : ""},
+                     {"priors", priors_file},
+                     {"device", context.device_info().name}});
     const std::string markdown = hitbench::bench_markdown(hits, results, line);
     io::write_text_file_atomic(out / "hitbench.json",
                                hitbench::bench_json(hits, results, settings).dump(1) + "\n");

@@ -150,6 +150,7 @@ import json, sys, pathlib
 out = pathlib.Path(sys.argv[1])
 bench = json.load(open(out / "hitbench.json"))
 assert set(bench["methods"]) == {"cop", "cop-noprop", "homan"}, bench["methods"].keys()
+assert bench["settings"]["select"] == "iou" and bench["settings"]["keep"] == 0, bench["settings"]
 counts = {m: sum(len(r["segments"]) for r in v["eval"]["runs"]) for m, v in bench["methods"].items()}
 assert len(set(counts.values())) == 1 and counts["cop"] >= 2 * 3, counts
 for hit in bench["hits"]:
@@ -164,6 +165,8 @@ for needle in ("Table 2", "Table 4", "Table 5", "Wall time per segment", "| homa
     assert needle in md, needle
 PY
 run 2 "--methods: \"best\": expected cop" hitbench -o "$dir/hb2" --methods cop,best
+run 2 "--select \"nope\": expected iou, mask" hitbench -o "$dir/hb3" --select nope
+[ ! -e "$dir/hb3" ] || fail "hitbench with a bad --select wrote $dir/hb3"
 run 2 "$dir/hb: exists and is not an empty directory" hitbench -o "$dir/hb" --hits 1
 interrupt_after 3 bench render --mesh "$mesh" --size 32 --batch 4 --repeat 1000000
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; fi

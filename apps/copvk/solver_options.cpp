@@ -1,0 +1,96 @@
+#include "solver_options.h"
+
+#include <map>
+
+#include "copvk/engine/error.h"
+
+namespace copvk::cli {
+namespace {
+
+template <typename T>
+T parse_choice(const std::string& option, const std::string& text,
+               const std::map<std::string, T>& choices) {
+  const auto it = choices.find(text);
+  if (it != choices.end()) return it->second;
+  std::string names;
+  for (const auto& [name, value] : choices) names += (names.empty() ? "" : ", ") + name;
+  fail_input(option + " \"" + text + "\": expected " + names);
+}
+
+}  // namespace
+
+cop::CopSettings SolverOptions::parsed() const {
+  cop::CopSettings s = settings;
+  s.select = parse_choice<cop::Select>("--select", select,
+                                       {{"iou", cop::Select::Iou}, {"mask", cop::Select::Mask}});
+  s.order = parse_choice<cop::Order>(
+      "--order", order, {{"circle", cop::Order::Circle}, {"forward", cop::Order::Forward}});
+  s.scale = parse_choice<cop::ScaleMode>("--scale", scale,
+                                         {{"auto", cop::ScaleMode::Auto},
+                                          {"optimise", cop::ScaleMode::Optimise},
+                                          {"fixed", cop::ScaleMode::Fixed}});
+  return s;
+}
+
+nlohmann::json SolverOptions::to_json() const {
+  const cop::CopSettings& s = settings;
+  return {{"iters", s.iterations},
+          {"lr", s.learning_rate},
+          {"frames", s.frames},
+          {"lambda_sg", s.lambda_sg},
+          {"lambda_phys", s.lambda_phys},
+          {"lambda_smooth", s.lambda_smooth},
+          {"select", select},
+          {"order", order},
+          {"unstable_sg", s.unstable_sg},
+          {"scale", scale},
+          {"render_size", s.render_size},
+          {"sigma_start_256", s.sigma_start_256},
+          {"sigma_end_256", s.sigma_end_256},
+          {"coarse_size", s.coarse_render_size < 0 ? s.render_size / 2 : s.coarse_render_size},
+          {"coarse_at", s.coarse_fraction},
+          {"coarse_mesh", s.coarse_mesh_fraction},
+          {"keep", s.keep},
+          {"prune_at", s.prune_fraction}};
+}
+
+void add_solver_options(CLI::App& cmd, SolverOptions& o) {
+  cop::CopSettings& s = o.settings;
+  cmd.add_option("--iters", s.iterations, "Adam steps per segment visit")
+      ->check(CLI::Range(0, 100000));
+  cmd.add_option("--lr", s.learning_rate, "Adam's learning rate")->check(CLI::PositiveNumber);
+  cmd.add_option("--frames", s.frames, "Frames sampled per segment");
+  cmd.add_option("--lambda-sg", s.lambda_sg, "Weight on E_SG (SPEC.md's is 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--lambda-phys", s.lambda_phys, "Weight on E_push and E_pull (times 0.1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--lambda-smooth", s.lambda_smooth,
+                 "HOMan's weight on the object's temporal smoothness (per m^2)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--select", o.select, "Best initialisation by mean IoU (iou) or E_mask (mask)");
+  cmd.add_option("--order", o.order, "Segment visiting order: circle or forward");
+  cmd.add_flag("--unstable-sg", s.unstable_sg, "E_SG in unstable segments too");
+  cmd.add_option("--scale", o.scale, "Object scale: auto, optimise or fixed");
+  cmd.add_option("--render-size", s.render_size, "Crop render size R")->check(CLI::Range(16, 1024));
+  cmd.add_option("--sigma-start", s.sigma_start_256,
+                 "Soft-silhouette blur at the first step, px^2 at R = 256")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--sigma-end", s.sigma_end_256,
+                 "Blur at the last step (falls geometrically), px^2 at R = 256")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--coarse-size", s.coarse_render_size,
+                 "Render size of the first --coarse-at of the steps (default: half the render "
+                 "size; 0: none)")
+      ->check(CLI::Range(0, 1024));
+  cmd.add_option("--coarse-at", s.coarse_fraction, "Fraction of the steps rendered coarse")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd.add_option("--coarse-mesh", s.coarse_mesh_fraction,
+                 "Fraction of the object's faces the coarse steps keep (1: the full mesh)")
+      ->check(CLI::Range(0.01, 1.0));
+  cmd.add_option("--keep", s.keep,
+                 "Initialisations kept after --prune-at of the steps (0: all run to the end)");
+  cmd.add_option("--prune-at", s.prune_fraction, "Fraction of the steps before dropping")
+      ->check(CLI::Range(0.0, 1.0));
+}
+
+}  // namespace copvk::cli

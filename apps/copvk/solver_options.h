@@ -1,0 +1,23 @@
+#pragma once
+// The COP solver's command-line options, shared by `copvk run` and `copvk hitbench`.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cop/cop_run.h"
+
+namespace copvk::cli {
+
+struct SolverOptions {
+  cop::CopSettings settings;
+  std::string select = "iou", order = "circle", scale = "auto";
+
+  // `settings` with the named choices parsed (a clear error names the option and the choices).
+  cop::CopSettings parsed() const;
+  // The options as given, for run.json and hitbench.json.
+  nlohmann::json to_json() const;
+};
+
+void add_solver_options(CLI::App& cmd, SolverOptions& options);
+
+}  // namespace copvk::cli
