@@ -114,6 +114,10 @@ std::string method_names() {
   return out;
 }
 
+int coarse_render_size(const CopSettings& c) {
+  return c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
+}
+
 std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Order order) {
   const std::size_t N = b.segments.size();
   std::vector<std::size_t> out;
@@ -151,7 +155,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   std::optional<SegmentEnergies> coarse_energies;
   CoarseStage coarse;
   CopResult result;
-  const int coarse_size = c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
+  const int coarse_size = coarse_render_size(c);
   if (coarse_size > 0) {
     if (coarse_size >= c.render_size)
       fail_input("the coarse render size " + std::to_string(coarse_size) +

@@ -74,6 +74,10 @@ struct CopSettings {
   double lambda_smooth = 2000;
 };
 
+// The coarse steps' render size: coarse_render_size, or half the render size where it is -1
+// (0: no coarse steps).
+int coarse_render_size(const CopSettings& settings);
+
 struct SolvedSegment {
   SegmentInput input;
   std::vector<SolvedStart> starts;  // every visit's, in the order they ran

@@ -140,7 +140,7 @@ void add_hitbench_command(CLI::App& app) {
     }
 
     const auto& c = a->solver.settings;
-    const int coarse_size = c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
+    const int coarse_size = cop::coarse_render_size(c);
     char line[640];
     std::snprintf(line, sizeof line,
                   "%zu timelines from seed %llu, noise %s, %d frames each; objects: %s; "

@@ -47,7 +47,7 @@ nlohmann::json SolverOptions::to_json() const {
           {"render_size", s.render_size},
           {"sigma_start_256", s.sigma_start_256},
           {"sigma_end_256", s.sigma_end_256},
-          {"coarse_size", s.coarse_render_size < 0 ? s.render_size / 2 : s.coarse_render_size},
+          {"coarse_size", cop::coarse_render_size(s)},
           {"coarse_at", s.coarse_fraction},
           {"coarse_mesh", s.coarse_mesh_fraction},
           {"keep", s.keep},
