@@ -12,6 +12,7 @@
 #include "copvk/optim/row_major.h"
 #include "eval/run_metrics.h"
 #include "hit/eigen_pose.h"
+#include "hitbench/bench_report.h"
 #include "io/triangle_mesh.h"
 #include "results/poses_file.h"
 #include "support/files.h"
@@ -177,6 +178,37 @@ TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop
   CHECK(reports[0].initialisations[reports[0].chosen].iou ==
         Approx(r.segments[0].starts[r.segments[0].chosen].iou));
   CHECK_THAT(reports[0].reason, Catch::Contains("highest mean IoU"));
+  // Each initialisation's distance from the truth, measured as eval measures ADD: the chosen
+  // one within ADD@10 % and never nearer than the nearest one.
+  double nearest = 1e9;
+  for (const auto& i : reports[0].initialisations) {
+    REQUIRE(i.ground_truth_add_m);
+    CHECK(*i.ground_truth_add_m >= 0);
+    nearest = std::min(nearest, *i.ground_truth_add_m);
+  }
+  const double chosen_add = *reports[0].initialisations[reports[0].chosen].ground_truth_add_m;
+  CHECK(chosen_add < 0.1 * m.diameter_m);
+  CHECK(chosen_add >= nearest);
+  const auto choices = hitbench::segment_choices(b.segments, reports, m.diameter_m);
+  REQUIRE(choices.size() == 1);
+  CHECK(choices[0].type == hit::SegmentType::Static);
+  CHECK(choices[0].chosen_success);
+  CHECK(choices[0].best_success);
+  // A failure of the choice: the same reports with every initialisation but the chosen one
+  // moved within the threshold and the chosen one beyond it.
+  auto missed = reports;
+  for (auto& i : missed[0].initialisations) i.ground_truth_add_m = 0.05 * m.diameter_m;
+  missed[0].initialisations[missed[0].chosen].ground_truth_add_m = 0.2 * m.diameter_m;
+  const auto missed_choice = hitbench::segment_choices(b.segments, missed, m.diameter_m);
+  REQUIRE(missed_choice.size() == 1);
+  CHECK_FALSE(missed_choice[0].chosen_success);
+  CHECK(missed_choice[0].best_success);
+  // Without ground-truth poses there is nothing to measure, and no choice to judge.
+  hit::Bundle without_truth = b;
+  without_truth.ground_truth.reset();
+  const auto unmeasured = cop::segment_reports(without_truth, r);
+  for (const auto& i : unmeasured[0].initialisations) CHECK_FALSE(i.ground_truth_add_m);
+  CHECK(hitbench::segment_choices(b.segments, unmeasured, m.diameter_m).empty());
 }
 
 TEST_CASE("HOMan: per-frame poses in every segment, smoothness instead of E_SG, no propagation",

@@ -9,6 +9,6 @@ add_library(copvk_cop STATIC
   run_outputs.cpp)
 add_library(copvk::cop ALIAS copvk_cop)
 target_include_directories(copvk_cop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(copvk_cop PUBLIC copvk::optim copvk::hit copvk::io copvk::results
+target_link_libraries(copvk_cop PUBLIC copvk::optim copvk::hit copvk::io copvk::results copvk::eval
                       nlohmann_json::nlohmann_json)
 target_compile_options(copvk_cop PRIVATE -Wall -Wextra)

@@ -1,8 +1,11 @@
 #include "cop/run_outputs.h"
 
 #include <map>
+#include <optional>
 
 #include "copvk/engine/depth_rasterizer.h"
+#include "eval/eval_object.h"
+#include "eval/ground_truth_pose.h"
 #include "hit/eigen_pose.h"
 #include "hit/object_mesh.h"
 #include "io/image_io.h"
@@ -42,6 +45,9 @@ std::vector<results::PoseSample> pose_samples(const CopResult& r) {
 
 std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const CopResult& r) {
   std::vector<results::SegmentReport> out;
+  std::optional<eval::EvalObject> truth_object;
+  if (b.ground_truth && !b.ground_truth->T_world_from_object.empty())
+    truth_object = eval::eval_object(b);
   for (std::size_t si = 0; si < r.segments.size(); ++si) {
     const hit::Segment& seg = b.segments[si];
     const SolvedSegment& s = r.segments[si];
@@ -57,8 +63,15 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
         source += " (diverged after " + std::to_string(st.steps) + " steps)";
       else if (st.steps < r.iterations)
         source += " (dropped after " + std::to_string(st.steps) + " steps)";
-      rep.initialisations.push_back(
-          {source, st.mask, st.stable_grasp, st.push, st.pull, st.smoothness, st.total, st.iou});
+      std::optional<double> add;
+      if (truth_object) {
+        std::vector<Eigen::Isometry3d> camera_from_object;
+        for (std::size_t t = 0; t < st.poses.size(); ++t)
+          camera_from_object.push_back(s.input.camera_from_frame[t] * st.poses[t]);
+        add = eval::mean_add_m(b, *truth_object, s.input.frames, camera_from_object, st.scale);
+      }
+      rep.initialisations.push_back({source, st.mask, st.stable_grasp, st.push, st.pull,
+                                     st.smoothness, st.total, st.iou, add});
     }
     rep.chosen = s.chosen;
     rep.reason = s.reason;

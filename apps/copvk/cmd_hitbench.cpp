@@ -128,11 +128,15 @@ void add_hitbench_command(CLI::App& app) {
         const fs::path dir = out / "runs" / r.method / hits[i].name;
         fs::create_directories(dir);
         results::write_poses_json(dir / "poses.json", poses);
-        results::write_segments_json(dir / "segments.json", cop::segment_reports(bundle, run));
+        const auto reports = cop::segment_reports(bundle, run);
+        results::write_segments_json(dir / "segments.json", reports);
         results::write_done(dir);
         for (std::size_t s = 0; s < run.segments.size(); ++s)
           r.times.push_back({bundle.segments[s].type, run.segments[s].seconds});
         r.runs.push_back(eval::evaluate_run(context, bundle, poses));
+        const auto choices =
+            hitbench::segment_choices(bundle.segments, reports, r.runs.back().diameter_m);
+        r.choices.insert(r.choices.end(), choices.begin(), choices.end());
         std::fprintf(stderr, "copvk hitbench: %s %zu/%zu (%s): %.1f s\n", r.method.c_str(), i + 1,
                      hits.size(), hits[i].category.c_str(), seconds_since(start));
       }

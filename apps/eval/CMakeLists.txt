@@ -4,6 +4,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_library(copvk_eval STATIC
   eval_object.cpp
   frame_ious.cpp
+  ground_truth_pose.cpp
   run_metrics.cpp
   metric_summary.cpp
   eval_report.cpp)

@@ -6,25 +6,12 @@
 #include "copvk/optim/pose_metrics.h"
 #include "eval/eval_object.h"
 #include "eval/frame_ious.h"
+#include "eval/ground_truth_pose.h"
 #include "hit/eigen_pose.h"
 #include "hit/grasp_timeline.h"
 
 namespace copvk::eval {
 namespace {
-
-// The ground-truth T_camera_from_object of frame i, where known. The exact camera where the
-// bundle has it, else the frame's; without either the camera frame is the world frame.
-std::optional<Eigen::Isometry3d> truth_in_camera(const hit::Bundle& b, std::size_t i) {
-  if (!b.ground_truth || b.ground_truth->T_world_from_object.empty()) return std::nullopt;
-  const auto& world_object = b.ground_truth->T_world_from_object[i];
-  if (!world_object) return std::nullopt;
-  const auto& gt_cameras = b.ground_truth->T_world_from_camera;
-  const auto& camera =
-      !gt_cameras.empty() && gt_cameras[i] ? gt_cameras[i] : b.frames[i].T_world_from_camera;
-  const Eigen::Isometry3d world_from_camera =
-      camera ? hit::isometry(*camera) : Eigen::Isometry3d::Identity();
-  return world_from_camera.inverse() * hit::isometry(*world_object);
-}
 
 template <typename T>
 std::optional<double> mean(const std::vector<T>& values) {
@@ -95,7 +82,7 @@ RunMetrics evaluate_run(const Context& context, const hit::Bundle& bundle,
       const results::FramePose* p = pose_at[i];
       if (!p || p->segment != si) continue;
       ++m.frames;
-      if (const auto gt = truth_in_camera(bundle, i)) {
+      if (const auto gt = ground_truth_camera_from_object(bundle, i)) {
         const Eigen::Isometry3d pred = hit::isometry(p->T_camera_from_object);
         const PoseError e = pose_error(*gt, pred, p->scale, object.points, object.symmetries);
         add.push_back(e.add);

@@ -68,7 +68,69 @@ const MethodResult* method(const std::vector<MethodResult>& methods, const std::
   return nullptr;
 }
 
+// Percentages of the segments of `type` (all where none) whose choice succeeded, and whose
+// best initialisation did.
+std::optional<std::pair<double, double>> choice_rates(const std::vector<SegmentChoice>& choices,
+                                                      std::optional<hit::SegmentType> type) {
+  std::size_t n = 0, chosen = 0, best = 0;
+  for (const SegmentChoice& c : choices) {
+    if (type && c.type != *type) continue;
+    ++n;
+    chosen += c.chosen_success;
+    best += c.best_success;
+  }
+  if (n == 0) return std::nullopt;
+  return std::pair{100.0 * double(chosen) / double(n), 100.0 * double(best) / double(n)};
+}
+
+constexpr std::pair<const char*, std::optional<hit::SegmentType>> kTypeRows[] = {
+    {"all", std::nullopt},
+    {"static", hit::SegmentType::Static},
+    {"unstable", hit::SegmentType::Unstable},
+    {"stable", hit::SegmentType::Stable}};
+
+std::string choice_table(const std::vector<MethodResult>& methods) {
+  std::string out =
+      "## The choice against the optimisation\n\nADD@10 % (%) over the optimised frames of the "
+      "chosen initialisation / of the best initialisation of each segment (the one nearest the "
+      "truth): where the second is higher, choosing missed results the optimisation reached.\n\n"
+      "| segments |";
+  for (const auto& m : methods) out += " " + m.method + " |";
+  out += "\n|---|";
+  for (std::size_t i = 0; i < methods.size(); ++i) out += "---|";
+  out += "\n";
+  for (const auto& [name, type] : kTypeRows) {
+    out.append("| ").append(name).append(" |");
+    for (const auto& m : methods) {
+      const auto rates = choice_rates(m.choices, type);
+      char text[48] = "–";
+      if (rates) std::snprintf(text, sizeof text, "%.1f / %.1f", rates->first, rates->second);
+      out.append(" ").append(text).append(" |");
+    }
+    out += "\n";
+  }
+  return out + "\n";
+}
+
 }  // namespace
+
+std::vector<SegmentChoice> segment_choices(const std::vector<hit::Segment>& segments,
+                                           const std::vector<results::SegmentReport>& reports,
+                                           double diameter_m) {
+  std::vector<SegmentChoice> out;
+  for (std::size_t s = 0; s < reports.size() && s < segments.size(); ++s) {
+    const auto& inits = reports[s].initialisations;
+    if (reports[s].chosen >= inits.size() || !inits[reports[s].chosen].ground_truth_add_m) continue;
+    SegmentChoice c;
+    c.type = segments[s].type;
+    const double threshold = eval::kAddThresholds[2] * diameter_m;
+    c.chosen_success = *inits[reports[s].chosen].ground_truth_add_m < threshold;
+    for (const auto& i : inits)
+      if (i.ground_truth_add_m && *i.ground_truth_add_m < threshold) c.best_success = true;
+    out.push_back(c);
+  }
+  return out;
+}
 
 std::string bench_markdown(const std::vector<BenchHit>& hits,
                            const std::vector<MethodResult>& methods, const std::string& settings) {
@@ -109,6 +171,8 @@ std::string bench_markdown(const std::vector<BenchHit>& hits,
     out += metric_table("ADD (cm, mean)", pair, pair_summaries, add, 100, "%.2f", is_type);
   }
 
+  out += choice_table(methods);
+
   out +=
       "## Wall time per segment (s, every visit of a segment included)\n\n| method | all |"
       " static | unstable | stable |\n|---|---|---|---|---|\n";
@@ -135,7 +199,13 @@ nlohmann::json bench_json(const std::vector<BenchHit>& hits,
   nlohmann::json m = nlohmann::json::object();
   for (const MethodResult& r : methods) {
     const auto seconds = mean_seconds(r.times, std::nullopt);
+    nlohmann::json choices = nlohmann::json::object();
+    for (const auto& [name, type] : kTypeRows)
+      if (const auto rates = choice_rates(r.choices, type))
+        choices[name] = {{"chosen_add10_percent", rates->first},
+                         {"best_add10_percent", rates->second}};
     m[r.method] = {{"seconds_per_segment", seconds ? nlohmann::json(*seconds) : nullptr},
+                   {"choice", choices},
                    {"eval", eval::eval_json(r.runs, eval::summarise_runs(r.runs))}};
   }
   return {{"copvk_hitbench", 1}, {"settings", settings}, {"hits", h}, {"methods", m}};

@@ -24,16 +24,19 @@ void write_segments_json(const fs::path& file, const std::vector<SegmentReport>&
       fail_input("segments.json: segment " + std::to_string(list.size()) +
                  " has no chosen initialisation");
     json inits = json::array();
-    for (const InitialisationReport& i : s.initialisations)
-      inits.push_back({{"source", i.source},
-                       {"energies",
-                        {{"mask", i.mask},
-                         {"stable_grasp", i.stable_grasp},
-                         {"push", i.push},
-                         {"pull", i.pull},
-                         {"smoothness", i.smoothness},
-                         {"total", i.total}}},
-                       {"iou", i.iou}});
+    for (const InitialisationReport& i : s.initialisations) {
+      json init = {{"source", i.source},
+                   {"energies",
+                    {{"mask", i.mask},
+                     {"stable_grasp", i.stable_grasp},
+                     {"push", i.push},
+                     {"pull", i.pull},
+                     {"smoothness", i.smoothness},
+                     {"total", i.total}}},
+                   {"iou", i.iou}};
+      if (i.ground_truth_add_m) init["ground_truth_add_m"] = *i.ground_truth_add_m;
+      inits.push_back(init);
+    }
     list.push_back({{"type", s.type},
                     {"first", s.first},
                     {"last", s.last},

@@ -15,6 +15,10 @@ struct InitialisationReport {
   std::string source;  // "prior 3", "yaw 7", "identity", "propagated from segment 1", ...
   double mask = 0, stable_grasp = 0, push = 0, pull = 0, smoothness = 0, total = 0;  // final
   double iou = 0;  // mean over the frames
+  // Where the bundle has ground-truth object poses: this initialisation's result's ADD
+  // (symmetry-aware, metres, over the optimised frames), so a run shows whether the choice or
+  // the optimisation missed the truth. Never used by the solver.
+  std::optional<double> ground_truth_add_m;
 };
 
 struct SegmentReport {

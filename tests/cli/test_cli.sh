@@ -160,8 +160,18 @@ for hit in bench["hits"]:
         chosen[m] = [s["initialisations"][s["chosen"]]["iou"] for s in segs]
     for a, b in zip(chosen["cop"], chosen["cop-noprop"]):
         assert a >= b - 1e-4, (hit["name"], chosen)
+    for m in bench["methods"]:
+        segs = json.load(open(out / "runs" / m / hit["name"] / "segments.json"))["segments"]
+        adds = [i["ground_truth_add_m"] for s in segs for i in s["initialisations"]]
+        assert all(a >= 0 for a in adds) and len(adds) >= len(segs), (m, hit["name"], adds)
+for m, v in bench["methods"].items():
+    assert set(v["choice"]) <= {"all", "static", "unstable", "stable"}, (m, v["choice"])
+    assert "all" in v["choice"], (m, v["choice"])
+    for t, c in v["choice"].items():
+        assert c["best_add10_percent"] >= c["chosen_add10_percent"], (m, t, c)
 md = (out / "hitbench.md").read_text()
-for needle in ("Table 2", "Table 4", "Table 5", "Wall time per segment", "| homan |"):
+for needle in ("Table 2", "Table 4", "Table 5", "Wall time per segment", "| homan |",
+               "The choice against the optimisation"):
     assert needle in md, needle
 PY
 run 2 "--methods: \"best\": expected cop" hitbench -o "$dir/hb2" --methods cop,best
