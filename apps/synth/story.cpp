@@ -20,6 +20,10 @@ constexpr double kTouch = 0.002;        // a closing finger stops within 2 mm of
 constexpr double kPalmGap = 0.006;      // palm centre to the grasp site, at the closest
 constexpr double kPalmGapStep = 0.004;  // and the steps tried further off
 constexpr int kPalmGapSteps = 8;
+// The site's offset from the palm centre toward the finger roots: centred on the palm, most
+// fingers of the grasps closed in the air; searched over -3..3 cm along the fingers and
+// -1..1 cm along the thumb, every grasp of the EPIC objects chose the farthest toward the roots.
+constexpr double kSiteTowardFingers[3] = {0.03, 0.045, 0.06};
 constexpr double kPreGrasp = 0.08;     // approach distance along the palm normal
 constexpr double kClosureStep = 0.04;  // closure search step, then bisection
 constexpr std::size_t kPalmRegions[3] = {5, 6, 7};
@@ -222,27 +226,29 @@ class Director {
 
     // Held against the object, the fingers wrap it and touch first with their middle bones, the
     // tips left hovering; a little further off they curl onto it tip first, as in a real grasp
-    // (and as E_pull assumes). The palm's distance is the one that leaves the fingertips
-    // closest to the surface.
+    // (and as E_pull assumes). The palm's place, its distance and the site's offset toward the
+    // finger roots, is the one that leaves the fingertips closest to the surface.
     Pose best_W = W;
     Grip best_grip;
     double best_gaps = 1e30;
-    for (int g = 0; g < kPalmGapSteps; ++g) {
-      W.translation() =
-          O * object_vertex(site) + out * (kPalmGap + g * kPalmGapStep) - W.linear() * palm;
-      for (int step = 0; step < 40 && touches(open, all, O.inverse() * W, 0.001); ++step)
-        W.translation() += out * 0.002;
-      Grip grip;
-      const Pose T_object_from_hand = O.inverse() * W;
-      for (int f = 0; f < kFingers; ++f) grip.closure[f] = close_finger(rig, f, T_object_from_hand);
-      grip.T_hand_from_object = T_object_from_hand.inverse();
-      const double gaps = fingertip_gaps(rig, grip);
-      if (gaps < best_gaps - 1e-4) {
-        best_gaps = gaps;
-        best_W = W;
-        best_grip = grip;
+    for (double toward_fingers : kSiteTowardFingers)
+      for (int g = 0; g < kPalmGapSteps; ++g) {
+        W.translation() = O * object_vertex(site) + out * (kPalmGap + g * kPalmGapStep) -
+                          W.linear() * palm - W.linear().col(0) * toward_fingers;
+        for (int step = 0; step < 40 && touches(open, all, O.inverse() * W, 0.001); ++step)
+          W.translation() += out * 0.002;
+        Grip grip;
+        const Pose T_object_from_hand = O.inverse() * W;
+        for (int f = 0; f < kFingers; ++f)
+          grip.closure[f] = close_finger(rig, f, T_object_from_hand);
+        grip.T_hand_from_object = T_object_from_hand.inverse();
+        const double gaps = fingertip_gaps(rig, grip);
+        if (gaps < best_gaps - 1e-4) {
+          best_gaps = gaps;
+          best_W = W;
+          best_grip = grip;
+        }
       }
-    }
     anchor(rig, best_grip);
     return {best_W, best_grip};
   }
