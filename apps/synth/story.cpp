@@ -231,12 +231,18 @@ class Director {
     Pose best_W = W;
     Grip best_grip;
     double best_gaps = 1e30;
+    std::vector<Vector3d> tried;  // palm distances that back off to where an earlier one did
     for (double toward_fingers : kSiteTowardFingers)
       for (int g = 0; g < kPalmGapSteps; ++g) {
         W.translation() = O * object_vertex(site) + out * (kPalmGap + g * kPalmGapStep) -
                           W.linear() * palm - W.linear().col(0) * toward_fingers;
         for (int step = 0; step < 40 && touches(open, all, O.inverse() * W, 0.001); ++step)
           W.translation() += out * 0.002;
+        const bool seen = std::any_of(tried.begin(), tried.end(), [&](const Vector3d& p) {
+          return (p - W.translation()).norm() < 1e-9;
+        });
+        if (seen) continue;
+        tried.push_back(W.translation());
         Grip grip;
         const Pose T_object_from_hand = O.inverse() * W;
         for (int f = 0; f < kFingers; ++f)
