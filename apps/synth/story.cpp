@@ -231,7 +231,7 @@ class Director {
     Pose best_W = W;
     Grip best_grip;
     double best_gaps = 1e30;
-    std::vector<Vector3d> tried;  // palm distances that back off to where an earlier one did
+    std::vector<Vector3d> tried;  // places evaluated: near distances often back off to one place
     for (double toward_fingers : kSiteTowardFingers)
       for (int g = 0; g < kPalmGapSteps; ++g) {
         W.translation() = O * object_vertex(site) + out * (kPalmGap + g * kPalmGapStep) -
