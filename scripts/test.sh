@@ -10,7 +10,9 @@
 # reference over 70,000 faces, code the other renderer cases run under the sanitizers too) run
 # once, in the Release build, to keep the suite within CI's 20 minutes; the sanitizer build
 # keeps line tables only (-g1): full debug information took a test file 60 s to compile under
-# the sanitizers, line tables 35 s, and stack traces still name files and lines.
+# the sanitizers, line tables 35 s, and stack traces still name files and lines. Both builds are
+# unity builds (scripts/build.sh says why): the sanitizer build took 9 min 39 s without, 7 min 21 s
+# with.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -18,7 +20,7 @@ bash scripts/build.sh
 (cd build && ctest --output-on-failure -j "$(nproc)")
 
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCOPVK_SANITIZE=ON
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCOPVK_SANITIZE=ON -DCMAKE_UNITY_BUILD=ON
 cmake --build build-sanitize -j "$(nproc)" --target copvk_tests
 export UBSAN_OPTIONS=print_stacktrace=1
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 \

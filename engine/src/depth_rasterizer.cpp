@@ -18,7 +18,7 @@ struct DepthRasterParams {
   float near_z;
 };
 
-constexpr std::uint32_t kGroup = 64, kModeDepth = 0, kModeFace = 1;
+constexpr std::uint32_t kRasterGroup = 64, kModeDepth = 0, kModeFace = 1;
 constexpr std::uint32_t kFarBits = 0x7f800000u;  // +infinity
 
 }  // namespace
@@ -65,7 +65,7 @@ DepthImage DepthRasterizer::render(std::span<const float> vertices,
   Buffer face_buf(context_, faces.size() * 4, MemoryUse::Upload);
   std::memcpy(face_buf.mapped(), faces.data(), faces.size() * 4);
 
-  const std::uint32_t groups = static_cast<std::uint32_t>((nf + kGroup - 1) / kGroup);
+  const std::uint32_t groups = static_cast<std::uint32_t>((nf + kRasterGroup - 1) / kRasterGroup);
   const std::uint32_t max_x = context_.limits().max_workgroup_count[0];
   const std::uint32_t gx = std::min(groups, max_x), gy = (groups + gx - 1) / gx;
   DepthRasterParams p{

@@ -18,13 +18,6 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Affine = Eigen::Matrix4d;
 
-std::array<double, 9> row_major(const Mat3& m) {
-  std::array<double, 9> out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
-  return out;
-}
-
 // Per joint (twist, flexion, abduction) ranges in radians, MANO's joint order.
 struct JointRange {
   std::array<double, 3> lo, hi;

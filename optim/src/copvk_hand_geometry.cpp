@@ -495,13 +495,6 @@ SkinWeights skin_weights(const Blend& b) {
   return w;
 }
 
-std::array<double, 9> row_major(const Mat3& m) {
-  std::array<double, 9> out;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
-  return out;
-}
-
 void set_joints(const HandBuilder& hand, CopvkHandModel& model) {
   model.parents = {-1, 0, 1, 2, 0, 4, 5, 0, 7, 8, 0, 10, 11, 0, 13, 14};
   model.joint_frames[0] = row_major(Mat3::Identity());
@@ -517,6 +510,13 @@ void set_joints(const HandBuilder& hand, CopvkHandModel& model) {
 }
 
 }  // namespace
+
+std::array<double, 9> row_major(const Eigen::Matrix3d& m) {
+  std::array<double, 9> out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[3 * r + c] = m(r, c);
+  return out;
+}
 
 CopvkHandModel copvk_right_hand_geometry() {
   HandBuilder hand;

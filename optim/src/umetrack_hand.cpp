@@ -22,7 +22,7 @@ Affine about_rest(const std::array<double, 3>& axis, const std::array<double, 3>
   return m;
 }
 
-std::array<double, 16> row_major(const Affine& m) {
+std::array<double, 16> row_major_affine(const Affine& m) {
   std::array<double, 16> out;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) out[4 * i + j] = m(i, j);
@@ -39,15 +39,15 @@ std::vector<std::array<double, 16>> umetrack_bone_transforms(const UmeTrackModel
   if (model.joint_rotation_axes.size() < std::size_t(UmeTrackModel::kAngles) ||
       model.joint_rest_positions.size() < std::size_t(UmeTrackModel::kAngles))
     fail_input("UmeTrack: the model has fewer than 20 joints");
-  std::vector<std::array<double, 16>> frames = {row_major(Affine::Identity()),
-                                                row_major(Affine::Identity())};
+  std::vector<std::array<double, 16>> frames = {row_major_affine(Affine::Identity()),
+                                                row_major_affine(Affine::Identity())};
   for (int finger = 0; finger < 5; ++finger) {
     Affine chain = Affine::Identity();
     for (int dof = 0; dof < 4; ++dof) {
       const int j = 4 * finger + dof;
       chain = chain *
               about_rest(model.joint_rotation_axes[j], model.joint_rest_positions[j], angles[j]);
-      if (dof >= 1) frames.push_back(row_major(chain));
+      if (dof >= 1) frames.push_back(row_major_affine(chain));
     }
   }
   return frames;
