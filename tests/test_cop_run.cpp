@@ -16,11 +16,13 @@
 #include "io/triangle_mesh.h"
 #include "results/poses_file.h"
 #include "support/files.h"
+#include "support/ground_truth.h"
 #include "support/test_context.h"
 #include "synth/generator.h"
 
 using namespace copvk;
 using hit::SegmentType;
+using test::truth_in_camera;
 
 namespace {
 
@@ -57,11 +59,6 @@ cop::CopSettings resting_object_settings() {
   s.frames = 4;
   s.render_size = 96;
   return s;
-}
-
-Eigen::Isometry3d truth_in_camera(const hit::Bundle& b, std::size_t i) {
-  return hit::isometry(*b.ground_truth->T_world_from_camera[i]).inverse() *
-         hit::isometry(*b.ground_truth->T_world_from_object[i]);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ double worst_difference(const std::vector<float>& gpu, const std::vector<double>
 // centre vertex has 70,000 incident faces: a renderer that walked a whole list or a whole vertex
 // star in one invocation would drop faces and disagree with the reference.
 TEST_CASE("a dense mesh with more than 65,535 faces over one tile renders exactly",
-          "[forward][dense]") {
+          "[forward][dense][not-sanitized]") {
   test::Mesh mesh = test::wedge_pile(70000, 0.2f, 5);
   REQUIRE(mesh.faces.size() / 3 > 65535);
   const int W = kWidth, H = kHeight;

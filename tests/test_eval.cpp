@@ -17,12 +17,14 @@
 #include "results/read_poses.h"
 #include "shared_data.h"
 #include "support/files.h"
+#include "support/ground_truth.h"
 #include "support/test_context.h"
 #include "synth/generator.h"
 
 namespace {
 
 using copvk::hit::SegmentType;
+using copvk::test::truth_in_camera;
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 
@@ -38,11 +40,6 @@ copvk::hit::Bundle generated(const copvk::test::TempDir& tmp, const std::string&
   o.image_scale = 0.5;
   copvk::synth::generate_bundle(copvk::test::context(), o, [](std::size_t, std::size_t) {});
   return copvk::hit::load_bundle(tmp / "hit");
-}
-
-Isometry3d truth_in_camera(const copvk::hit::Bundle& b, std::size_t i) {
-  return copvk::hit::isometry(*b.ground_truth->T_world_from_camera[i]).inverse() *
-         copvk::hit::isometry(*b.ground_truth->T_world_from_object[i]);
 }
 
 // The ground truth with `change` applied in the object frame and `shift` in the camera frame,
@@ -90,7 +87,8 @@ const copvk::eval::SegmentMetrics& first_of(const copvk::eval::RunMetrics& run, 
 
 }  // namespace
 
-TEST_CASE("eval: the true poses score perfectly, and moved ones by the amount moved", "[eval]") {
+TEST_CASE("eval: the true poses score perfectly, and moved ones by the amount moved",
+          "[eval][not-sanitized]") {
   copvk::test::TempDir tmp;
   const auto b = generated(tmp, "mug");
   const auto& context = copvk::test::context();

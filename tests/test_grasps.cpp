@@ -27,7 +27,8 @@ copvk::hit::Bundle generated(const copvk::test::TempDir& tmp, std::uint64_t seed
 
 }  // namespace
 
-TEST_CASE("grasps: eq. 1 finds the generator's stable grasps within a few frames", "[grasps]") {
+TEST_CASE("grasps: eq. 1 finds the generator's stable grasps within a few frames",
+          "[grasps][not-sanitized]") {
   for (std::uint64_t seed : {1, 2}) {
     copvk::test::TempDir tmp;
     const auto b = generated(tmp, seed, 48);

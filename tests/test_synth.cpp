@@ -87,7 +87,7 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("synth: a noise-free bundle validates and its ground truth re-renders to its masks",
-          "[synth]") {
+          "[synth][not-sanitized]") {
   copvk::test::TempDir tmp;
   const fs::path dir = tmp / "hit";
   generate(options(dir, 40, copvk::synth::NoiseLevel::None, 3, 1.0));
@@ -173,7 +173,8 @@ TEST_CASE("synth: contact sets hold in stable grasps and change in unstable segm
   REQUIRE(unstable == 2);
 }
 
-TEST_CASE("synth: the same seed gives the same files, another seed does not", "[synth]") {
+TEST_CASE("synth: the same seed gives the same files, another seed does not",
+          "[synth][not-sanitized]") {
   copvk::test::TempDir tmp;
   generate(options(tmp / "a", 24, copvk::synth::NoiseLevel::High, 11));
   generate(options(tmp / "b", 24, copvk::synth::NoiseLevel::High, 11));
@@ -184,7 +185,8 @@ TEST_CASE("synth: the same seed gives the same files, another seed does not", "[
   REQUIRE(a.at("hit.json") != c.at("hit.json"));
 }
 
-TEST_CASE("synth: noise moves the estimated hands and masks, not the ground truth", "[synth]") {
+TEST_CASE("synth: noise moves the estimated hands and masks, not the ground truth",
+          "[synth][not-sanitized]") {
   copvk::test::TempDir tmp;
   generate(options(tmp / "clean", 30, copvk::synth::NoiseLevel::None, 7));
   generate(options(tmp / "noisy", 30, copvk::synth::NoiseLevel::Default, 7));
@@ -313,7 +315,7 @@ TEST_CASE("synth: generated objects are closed, outward and the right size", "[s
   }
 }
 
-TEST_CASE("synth: timelines sampled from the published files", "[data][synth]") {
+TEST_CASE("synth: timelines sampled from the published files", "[data][synth][not-sanitized]") {
   if (!shared_data_available()) return;
   copvk::test::TempDir tmp;
   auto o = options(tmp / "hit", 60, copvk::synth::NoiseLevel::Low, 21);
