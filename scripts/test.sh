@@ -12,8 +12,8 @@
 # dense-mesh render (its cost is the host reference over 70,000 faces, code the other renderer
 # cases run under the sanitizers too). The sanitizer build keeps line tables only (-g1): full
 # debug information took a test file 60 s to compile under the sanitizers, line tables 35 s,
-# and stack traces still name files and lines. Both builds are unity builds (scripts/build.sh
-# says why): the sanitizer build took 9 min 39 s without, 7 min 21 s with.
+# and stack traces still name files and lines. Both builds are unity builds, as scripts/build.sh
+# explains, except the test binary (tests/CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
