@@ -247,7 +247,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
       for (std::size_t i = 0; i < theta.size(); ++i) theta[i] += dtheta[i];
       const Pose estimate = perturbed(T_camera_from_hand, dt.data(), dr.data());
       append_transformed(track.vertices,
-                         rigs[s].pose(clamp_to_limits(rigs[s].model(), theta)).vertices, estimate);
+                         rigs[s].pose_vertices(clamp_to_limits(rigs[s].model(), theta)), estimate);
       track.estimates.push_back(estimate);
       const Pose T_object_from_hand = truth.T_world_from_object.inverse() * T_world_from_hand[s];
       std::vector<double> in_object;

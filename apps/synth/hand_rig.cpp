@@ -39,6 +39,10 @@ HandMesh HandRig::pose(std::span<const double> theta) const {
   return pose_copvk_hand(model_, theta);
 }
 
+std::vector<double> HandRig::pose_vertices(std::span<const double> theta) const {
+  return pose_copvk_hand_vertices(model_, theta);
+}
+
 std::vector<double> HandRig::closure_pose(const Closure& closure) const {
   std::vector<double> theta = open_;
   for (int f = 0; f < kFingers; ++f)

@@ -21,6 +21,8 @@ class HandRig {
   HandSide side() const { return side_; }
   const CopvkHandModel& model() const { return model_; }
   HandMesh pose(std::span<const double> theta) const;
+  // The posed vertices alone (V x 3), much cheaper than pose().
+  std::vector<double> pose_vertices(std::span<const double> theta) const;
   // Each finger's joints at its closure, 0 = open, 1 = power grasp (within the joint limits).
   std::vector<double> closure_pose(const Closure& closure) const;
   // Vertices that move mostly with finger f.

@@ -24,6 +24,8 @@ constexpr int kPalmGapSteps = 8;
 // fingers of the grasps closed in the air; searched over -3..3 cm along the fingers and
 // -1..1 cm along the thumb, every grasp of the EPIC objects chose the farthest toward the roots.
 constexpr double kSiteTowardFingers[3] = {0.03, 0.045, 0.06};
+constexpr std::size_t kSites = 4;      // grasp sites tried, the hand placed at each
+constexpr double kSiteSpacing = 0.02;  // apart on the object
 constexpr double kPreGrasp = 0.08;     // approach distance along the palm normal
 constexpr double kClosureStep = 0.04;  // closure search step, then bisection
 constexpr std::size_t kPalmRegions[3] = {5, 6, 7};
@@ -156,11 +158,10 @@ class Director {
   // Whether any of `vertices` (of a mesh posed in the hand frame) is within `reach` of the
   // object's surface or inside it. Inside is tested on every 4th vertex only: the winding number
   // costs most of the generator's time, and a finger that has gone in has many vertices inside.
-  bool touches(const HandMesh& mesh, const std::vector<std::uint32_t>& vertices,
+  bool touches(const std::vector<double>& hand, const std::vector<std::uint32_t>& vertices,
                const Pose& T_object_from_hand, double reach) const {
     const auto at = [&](std::uint32_t v) {
-      return T_object_from_hand *
-             Vector3d(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+      return T_object_from_hand * Vector3d(hand[3 * v], hand[3 * v + 1], hand[3 * v + 2]);
     };
     for (std::uint32_t v : vertices)
       if (distance_.near_surface(at(v), reach)) return true;
@@ -174,8 +175,8 @@ class Director {
     const auto touching = [&](double c) {
       Closure closure{};
       closure[f] = c;
-      const HandMesh mesh = rig.pose(rig.closure_pose(closure));
-      return touches(mesh, rig.finger_vertices(f), T_object_from_hand, kTouch);
+      return touches(rig.pose_vertices(rig.closure_pose(closure)), rig.finger_vertices(f),
+                     T_object_from_hand, kTouch);
     };
     double lo = 0;
     for (double c = kClosureStep; c <= 1 + 1e-9; c += kClosureStep) {
@@ -192,32 +193,44 @@ class Director {
     return 1;
   }
 
+  // Up to kSites vertices where a hand coming from `toward_hand` (world) may take the object,
+  // best first: normal facing the hand and near horizontal, 25-60 % of the height, at least
+  // kSiteSpacing apart.
+  std::vector<std::size_t> grasp_sites(const Vector3d& toward_hand) {
+    const Pose& O = world_.object;
+    const double h = z_max_ - z_min_;
+    const std::size_t n = normals_.size() / 3;
+    std::vector<double> score(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vector3d normal(normals_[3 * i], normals_[3 * i + 1], normals_[3 * i + 2]);
+      const double z = vertices_[3 * i + 2];
+      const double height_ok = (z > z_min_ + 0.25 * h && z < z_min_ + 0.6 * h) ? 0 : -1;
+      score[i] = (O.linear() * normal).dot(toward_hand) - 2 * std::abs(normal.z()) + height_ok +
+                 0.3 * random_.uniform();
+    }
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return score[a] > score[b]; });
+    std::vector<std::size_t> sites;
+    for (std::size_t i : order) {
+      if (sites.size() == kSites) break;
+      const bool apart = std::all_of(sites.begin(), sites.end(), [&](std::size_t j) {
+        return (object_vertex(i) - object_vertex(j)).norm() >= kSiteSpacing;
+      });
+      if (apart) sites.push_back(i);
+    }
+    return sites;
+  }
+
   // Where the hand of `side` takes the object resting at world_.object: a site on the object's
   // side facing the hand, palm against it, thumb up, fingers closed until they touch.
   std::pair<Pose, Grip> plan_grasp(HandSide side) {
     const HandRig& rig = rigs_[side_index(side)];
     const Pose& O = world_.object;
-    const Vector3d toward_hand =
-        horizontal(idle_[side_index(side)].translation() - O.translation());
-    const double h = z_max_ - z_min_;
-    double best = -1e9;
-    std::size_t site = 0;
-    for (std::size_t i = 0; i < normals_.size() / 3; ++i) {
-      const Vector3d n(normals_[3 * i], normals_[3 * i + 1], normals_[3 * i + 2]);
-      const double z = vertices_[3 * i + 2];
-      const double height_ok = (z > z_min_ + 0.25 * h && z < z_min_ + 0.6 * h) ? 0 : -1;
-      const double score = (O.linear() * n).dot(toward_hand) - 2 * std::abs(n.z()) + height_ok +
-                           0.3 * random_.uniform();
-      if (score > best) {
-        best = score;
-        site = i;
-      }
-    }
-    const Vector3d n_site(normals_[3 * site], normals_[3 * site + 1], normals_[3 * site + 2]);
-    const Vector3d out = horizontal(O.linear() * n_site);
-    Pose W = Pose::Identity();
-    W.linear() = Eigen::AngleAxisd(random_.uniform(-15, 15) * kDeg, out).toRotationMatrix() *
-                 hand_axes(side, out, kUp);
+    const std::vector<std::size_t> sites =
+        grasp_sites(horizontal(idle_[side_index(side)].translation() - O.translation()));
+    const double roll = random_.uniform(-15, 15) * kDeg;
     const HandMesh open = rig.pose(rig.closure_pose({}));
     Vector3d palm = Vector3d::Zero();
     for (std::size_t r : kPalmRegions) palm += HandRig::region_centroid(open, r) / 3.0;
@@ -226,35 +239,46 @@ class Director {
 
     // Held against the object, the fingers wrap it and touch first with their middle bones, the
     // tips left hovering; a little further off they curl onto it tip first, as in a real grasp
-    // (and as E_pull assumes). The palm's place, its distance and the site's offset toward the
-    // finger roots, is the one that leaves the fingertips closest to the surface.
-    Pose best_W = W;
+    // (and as E_pull assumes). The palm's place, its site, its distance and the site's offset
+    // toward the finger roots, is the one that leaves the fingertips closest to the surface. A
+    // site next to a handle leaves fingers closing in the air beside it, so several are tried.
+    Pose best_W = Pose::Identity();
     Grip best_grip;
     double best_gaps = 1e30;
     std::vector<Vector3d> tried;  // places evaluated: near distances often back off to one place
-    for (double toward_fingers : kSiteTowardFingers)
-      for (int g = 0; g < kPalmGapSteps; ++g) {
-        W.translation() = O * object_vertex(site) + out * (kPalmGap + g * kPalmGapStep) -
-                          W.linear() * palm - W.linear().col(0) * toward_fingers;
-        for (int step = 0; step < 40 && touches(open, all, O.inverse() * W, 0.001); ++step)
-          W.translation() += out * 0.002;
-        const bool seen = std::any_of(tried.begin(), tried.end(), [&](const Vector3d& p) {
-          return (p - W.translation()).norm() < 1e-9;
-        });
-        if (seen) continue;
-        tried.push_back(W.translation());
-        Grip grip;
-        const Pose T_object_from_hand = O.inverse() * W;
-        for (int f = 0; f < kFingers; ++f)
-          grip.closure[f] = close_finger(rig, f, T_object_from_hand);
-        grip.T_hand_from_object = T_object_from_hand.inverse();
-        const double gaps = fingertip_gaps(rig, grip);
-        if (gaps < best_gaps - 1e-4) {
-          best_gaps = gaps;
-          best_W = W;
-          best_grip = grip;
+    // A place where every fingertip touches ends the search.
+    const double touching = kFingers * kTouch + 1e-4;
+    for (std::size_t site : sites) {
+      if (best_gaps <= touching) break;
+      const Vector3d n_site(normals_[3 * site], normals_[3 * site + 1], normals_[3 * site + 2]);
+      const Vector3d out = horizontal(O.linear() * n_site);
+      Pose W = Pose::Identity();
+      W.linear() = Eigen::AngleAxisd(roll, out).toRotationMatrix() * hand_axes(side, out, kUp);
+      for (double toward_fingers : kSiteTowardFingers)
+        for (int g = 0; g < kPalmGapSteps && best_gaps > touching; ++g) {
+          W.translation() = O * object_vertex(site) + out * (kPalmGap + g * kPalmGapStep) -
+                            W.linear() * palm - W.linear().col(0) * toward_fingers;
+          for (int step = 0; step < 40 && touches(open.vertices, all, O.inverse() * W, 0.001);
+               ++step)
+            W.translation() += out * 0.002;
+          const bool seen = std::any_of(tried.begin(), tried.end(), [&](const Vector3d& p) {
+            return (p - W.translation()).norm() < 1e-9;
+          });
+          if (seen) continue;
+          tried.push_back(W.translation());
+          Grip grip;
+          const Pose T_object_from_hand = O.inverse() * W;
+          for (int f = 0; f < kFingers; ++f)
+            grip.closure[f] = close_finger(rig, f, T_object_from_hand);
+          grip.T_hand_from_object = T_object_from_hand.inverse();
+          const double gaps = fingertip_gaps(rig, grip);
+          if (gaps < best_gaps - 1e-4) {
+            best_gaps = gaps;
+            best_W = W;
+            best_grip = grip;
+          }
         }
-      }
+    }
     anchor(rig, best_grip);
     return {best_W, best_grip};
   }
@@ -262,13 +286,13 @@ class Director {
   // Summed over the fingertips: each one's distance to the object at the grip's closure, at
   // most 3 cm.
   double fingertip_gaps(const HandRig& rig, const Grip& grip) const {
-    const HandMesh mesh = rig.pose(rig.closure_pose(grip.closure));
+    const std::vector<double> hand = rig.pose_vertices(rig.closure_pose(grip.closure));
     const Pose T_object_from_hand = grip.T_hand_from_object.inverse();
     double sum = 0;
     for (int f = 0; f < kFingers; ++f) {
       double gap = 0.03;
-      for (std::uint32_t v : mesh.contact_regions[f]) {
-        const Vector3d p(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+      for (std::uint32_t v : rig.model().contact_regions[f]) {
+        const Vector3d p(hand[3 * v], hand[3 * v + 1], hand[3 * v + 2]);
         gap = std::min(gap, distance_.unsigned_distance(T_object_from_hand * p));
       }
       sum += gap;

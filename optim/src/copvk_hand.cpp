@@ -187,10 +187,15 @@ std::vector<std::array<double, 16>> copvk_hand_joint_transforms(const CopvkHandM
   return out;
 }
 
-HandMesh pose_copvk_hand(const CopvkHandModel& model, std::span<const double> theta45) {
+std::vector<double> pose_copvk_hand_vertices(const CopvkHandModel& model,
+                                             std::span<const double> theta45) {
   check_theta(theta45);
+  return skin_vertices(model, posed_transforms(model, theta45));
+}
+
+HandMesh pose_copvk_hand(const CopvkHandModel& model, std::span<const double> theta45) {
   HandMesh mesh;
-  mesh.vertices = skin_vertices(model, posed_transforms(model, theta45));
+  mesh.vertices = pose_copvk_hand_vertices(model, theta45);
   mesh.faces = model.faces;
   const std::vector<float> as_float(mesh.vertices.begin(), mesh.vertices.end());
   mesh.normals = angle_weighted_normals(as_float, mesh.faces);

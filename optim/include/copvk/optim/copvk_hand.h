@@ -74,6 +74,11 @@ std::vector<std::array<double, 16>> copvk_hand_joint_transforms(const CopvkHandM
 // unless theta has 45 finite values.
 HandMesh pose_copvk_hand(const CopvkHandModel& model, std::span<const double> theta45);
 
+// The posed mesh's vertices alone (V x 3, metres, hand frame), without the normals that cost
+// most of pose_copvk_hand. Throws as pose_copvk_hand does.
+std::vector<double> pose_copvk_hand_vertices(const CopvkHandModel& model,
+                                             std::span<const double> theta45);
+
 // theta with every component clamped to [theta_min, theta_max]. Throws std::invalid_argument
 // unless theta has 45 finite values.
 std::vector<double> clamp_to_limits(const CopvkHandModel& model, std::span<const double> theta45);
