@@ -7,6 +7,7 @@
 #include <string>
 
 #include "copvk/engine/error.h"
+#include "dispatch_size.h"
 
 namespace copvk {
 namespace {
@@ -65,9 +66,9 @@ DepthImage DepthRasterizer::render(std::span<const float> vertices,
   Buffer face_buf(context_, faces.size() * 4, MemoryUse::Upload);
   std::memcpy(face_buf.mapped(), faces.data(), faces.size() * 4);
 
-  const std::uint32_t groups = static_cast<std::uint32_t>((nf + kRasterGroup - 1) / kRasterGroup);
+  const std::uint32_t groups = div_up(nf, kRasterGroup);
   const std::uint32_t max_x = context_.limits().max_workgroup_count[0];
-  const std::uint32_t gx = std::min(groups, max_x), gy = (groups + gx - 1) / gx;
+  const std::uint32_t gx = std::min(groups, max_x), gy = div_up(groups, gx);
   DepthRasterParams p{
       K.fx, K.fy, K.cx, K.cy, width_, height_, static_cast<std::uint32_t>(nf), kModeDepth, near_z_};
   stream_.begin();

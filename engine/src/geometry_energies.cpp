@@ -11,6 +11,7 @@
 #include "copvk/engine/compute_pipeline.h"
 #include "copvk/engine/error.h"
 #include "culling_bounds.h"
+#include "dispatch_size.h"
 #include "render_checks.h"
 
 namespace copvk {
@@ -30,10 +31,6 @@ constexpr std::uint32_t kPullTexels = 3;    // vec4 per pull_energy and pull_nea
 constexpr std::uint32_t kClusterSize = 32;  // object vertices per cluster of E_pull's search
 constexpr float kPhysicalWeight = 0.1f;     // SPEC.md: E_push and E_pull weights
 constexpr VkFormat kF4 = VK_FORMAT_R32G32B32A32_SFLOAT, kU1 = VK_FORMAT_R32_UINT;
-
-std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
-  return static_cast<std::uint32_t>((a + b - 1) / b);
-}
 
 void check_finite(std::span<const float> values, const std::string& what, std::size_t group) {
   for (std::size_t i = 0; i < values.size(); ++i)

@@ -10,6 +10,7 @@
 #include "copvk/engine/compute_pipeline.h"
 #include "copvk/engine/error.h"
 #include "copvk/engine/mesh_topology.h"
+#include "dispatch_size.h"
 #include "render_checks.h"
 #include "tile_layout.h"
 
@@ -47,10 +48,6 @@ enum class Job { Forward, MaskLoss, GradImage };
 constexpr VkFormat kF1 = VK_FORMAT_R32_SFLOAT, kF2 = VK_FORMAT_R32G32_SFLOAT,
                    kF4 = VK_FORMAT_R32G32B32A32_SFLOAT, kU1 = VK_FORMAT_R32_UINT,
                    kU2 = VK_FORMAT_R32G32_UINT, kU4 = VK_FORMAT_R32G32B32A32_UINT;
-
-std::uint32_t div_up(std::uint64_t a, std::uint64_t b) {
-  return static_cast<std::uint32_t>((a + b - 1) / b);
-}
 
 // The squared distance beyond which a face's probability falls under kCutoffProbability.
 float cutoff_distance(float sigma_px) {

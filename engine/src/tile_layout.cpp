@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "copvk/engine/error.h"
+#include "dispatch_size.h"
 
 namespace copvk {
 
@@ -29,8 +30,7 @@ TileLayout tile_layout(std::uint32_t subgroup_size) {
 bool pack_labels(const TileLayout& tile, std::uint32_t width, std::uint32_t height,
                  const std::uint8_t* labels, std::uint32_t images, std::uint32_t* words,
                  std::uint32_t* tile_objects) {
-  const std::uint32_t tiles_x = (width + tile.w - 1) / tile.w;
-  const std::uint32_t tiles_y = (height + tile.h - 1) / tile.h;
+  const std::uint32_t tiles_x = div_up(width, tile.w), tiles_y = div_up(height, tile.h);
   const std::uint32_t step = tile.h / tile.px;  // rows between a lane's pixels
   std::uint32_t largest = 0;
   // Word by word, as the shaders read them: lane l of tile (tx, ty) holds the pixels
