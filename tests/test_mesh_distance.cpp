@@ -1,6 +1,7 @@
 // Point-to-mesh distances, the inside test and the rigid fit the generator and the metrics use.
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
+#include <limits>
 #include <random>
 
 #include "copvk/optim/kabsch.h"
@@ -38,6 +39,43 @@ TEST_CASE("closest point on a triangle is no farther than any sampled point of i
     // q lies on the triangle's plane.
     const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
     REQUIRE(std::abs(n.dot(q - a)) < 1e-9);
+  }
+}
+
+TEST_CASE("the hierarchy's distances are the brute-force minimum over the triangles",
+          "[distance]") {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> size(0.001, 0.3);
+  std::vector<double> vertices;
+  std::vector<std::uint32_t> faces;
+  for (std::uint32_t t = 0; t < 700; ++t) {  // a soup of triangles of very different sizes
+    const Eigen::Vector3d at = random_point(rng, 1);
+    const double s = size(rng);
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d v = at + s * random_point(rng, 1);
+      vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
+      faces.push_back(3 * t + i);
+    }
+  }
+  const copvk::MeshDistance mesh(vertices, faces);
+  const auto vertex = [&](std::uint32_t i) {
+    return Eigen::Vector3d(vertices[3 * i], vertices[3 * i + 1], vertices[3 * i + 2]);
+  };
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::Vector3d p = random_point(rng, 1.5);
+    double brute = std::numeric_limits<double>::infinity();
+    for (std::size_t f = 0; f < faces.size(); f += 3)
+      brute =
+          std::min(brute, (copvk::closest_point_on_triangle(
+                               p, vertex(faces[f]), vertex(faces[f + 1]), vertex(faces[f + 2])) -
+                           p)
+                              .squaredNorm());
+    brute = std::sqrt(brute);
+    Eigen::Vector3d closest;
+    REQUIRE(mesh.unsigned_distance(p, &closest) == brute);
+    REQUIRE((closest - p).norm() == Approx(brute).epsilon(1e-12));
+    for (double scale : {0.5, 0.999, 1.001, 2.0})
+      REQUIRE(mesh.near_surface(p, scale * brute) == (scale >= 1));
   }
 }
 

@@ -1,12 +1,38 @@
 #include "copvk/optim/mesh_distance.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
 namespace copvk {
+namespace {
+
+constexpr std::uint32_t kLeafTriangles = 8;
+
+// Squared distance from p to the box [lo, hi]: a lower bound on the distance to what it holds.
+double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(Eigen::Vector3d::Zero()).squaredNorm();
+}
+
+// Nodes still to visit. Each visit replaces a node by at most its two children, and the median
+// split halves the triangles per level, so 2 + log2(triangles) entries always suffice.
+class NodeStack {
+ public:
+  void push(std::uint32_t node) { nodes_[size_++] = node; }
+  std::uint32_t pop() { return nodes_[--size_]; }
+  bool empty() const { return size_ == 0; }
+
+ private:
+  std::array<std::uint32_t, 66> nodes_{};
+  std::size_t size_ = 0;
+};
+
+}  // namespace
 
 MeshDistance::MeshDistance(std::span<const double> vertices, std::span<const std::uint32_t> faces)
     : faces_(faces.begin(), faces.end()) {
@@ -28,12 +54,47 @@ MeshDistance::MeshDistance(std::span<const double> vertices, std::span<const std
     face_lo_.push_back(a.cwiseMin(b).cwiseMin(c));
     face_hi_.push_back(a.cwiseMax(b).cwiseMax(c));
   }
+  order_.resize(face_lo_.size());
+  for (std::uint32_t f = 0; f < order_.size(); ++f) order_[f] = f;
+  nodes_.resize(1);
+  build(0, 0, static_cast<std::uint32_t>(order_.size()));
 }
 
-double MeshDistance::box_distance2(const Eigen::Vector3d& p, std::size_t face) const {
-  const Eigen::Vector3d d =
-      (face_lo_[face] - p).cwiseMax(p - face_hi_[face]).cwiseMax(Eigen::Vector3d::Zero());
-  return d.squaredNorm();
+// Fills nodes_[node] for the triangles order_[begin, end): a leaf of at most kLeafTriangles, or
+// two children split at the median of the triangles' box centres along the longest axis.
+void MeshDistance::build(std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
+  Eigen::Vector3d lo = face_lo_[order_[begin]], hi = face_hi_[order_[begin]];
+  for (std::uint32_t i = begin + 1; i < end; ++i) {
+    lo = lo.cwiseMin(face_lo_[order_[i]]);
+    hi = hi.cwiseMax(face_hi_[order_[i]]);
+  }
+  nodes_[node].lo = lo;
+  nodes_[node].hi = hi;
+  if (end - begin <= kLeafTriangles) {
+    nodes_[node].first = begin;
+    nodes_[node].count = end - begin;
+    return;
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  const std::uint32_t mid = begin + (end - begin) / 2;
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                   [&](std::uint32_t a, std::uint32_t b) {
+                     return face_lo_[a][axis] + face_hi_[a][axis] <
+                            face_lo_[b][axis] + face_hi_[b][axis];
+                   });
+  const auto children = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.resize(children + 2);
+  nodes_[node].first = children;
+  build(children, begin, mid);
+  build(children + 1, mid, end);
+}
+
+double MeshDistance::squared_distance_to(const Eigen::Vector3d& p, std::uint32_t face) const {
+  const Eigen::Vector3d q =
+      closest_point_on_triangle(p, vertices_[faces_[3 * face]], vertices_[faces_[3 * face + 1]],
+                                vertices_[faces_[3 * face + 2]]);
+  return (q - p).squaredNorm();
 }
 
 // Ericson, Real-Time Collision Detection, 5.1.5: by the Voronoi region of p.
@@ -62,14 +123,30 @@ Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen:
 
 double MeshDistance::unsigned_distance(const Eigen::Vector3d& p, Eigen::Vector3d* closest) const {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t f = 0; f < faces_.size(); f += 3) {
-    if (box_distance2(p, f / 3) >= best) continue;  // no point of the triangle is nearer
-    const Eigen::Vector3d q = closest_point_on_triangle(
-        p, vertices_[faces_[f]], vertices_[faces_[f + 1]], vertices_[faces_[f + 2]]);
-    const double d = (q - p).squaredNorm();
-    if (d < best) {
-      best = d;
-      if (closest) *closest = q;
+  NodeStack stack;
+  stack.push(0);
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.pop()];
+    if (box_distance2(p, node.lo, node.hi) >= best) continue;  // no point in it is nearer
+    if (node.count == 0) {
+      // The nearer child is searched first, so that the farther one is more often pruned.
+      const std::uint32_t a = node.first, b = node.first + 1;
+      const bool a_nearer = box_distance2(p, nodes_[a].lo, nodes_[a].hi) <=
+                            box_distance2(p, nodes_[b].lo, nodes_[b].hi);
+      stack.push(a_nearer ? b : a);
+      stack.push(a_nearer ? a : b);
+      continue;
+    }
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+      const std::uint32_t f = order_[i];
+      if (box_distance2(p, face_lo_[f], face_hi_[f]) >= best) continue;
+      const Eigen::Vector3d q = closest_point_on_triangle(
+          p, vertices_[faces_[3 * f]], vertices_[faces_[3 * f + 1]], vertices_[faces_[3 * f + 2]]);
+      const double d = (q - p).squaredNorm();
+      if (d < best) {
+        best = d;
+        if (closest) *closest = q;
+      }
     }
   }
   return std::sqrt(best);
@@ -104,15 +181,22 @@ bool MeshDistance::within(const Eigen::Vector3d& p, double threshold) const {
 }
 
 bool MeshDistance::near_surface(const Eigen::Vector3d& p, double threshold) const {
-  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(threshold);
-  if (((p - margin).array() > hi_.array()).any() || ((p + margin).array() < lo_.array()).any())
-    return false;
   const double t2 = threshold * threshold;
-  for (std::size_t f = 0; f < faces_.size(); f += 3) {
-    if (box_distance2(p, f / 3) > t2) continue;
-    const Eigen::Vector3d q = closest_point_on_triangle(
-        p, vertices_[faces_[f]], vertices_[faces_[f + 1]], vertices_[faces_[f + 2]]);
-    if ((q - p).squaredNorm() <= t2) return true;
+  NodeStack stack;
+  stack.push(0);
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.pop()];
+    if (box_distance2(p, node.lo, node.hi) > t2) continue;
+    if (node.count == 0) {
+      stack.push(node.first);
+      stack.push(node.first + 1);
+      continue;
+    }
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+      const std::uint32_t f = order_[i];
+      if (box_distance2(p, face_lo_[f], face_hi_[f]) <= t2 && squared_distance_to(p, f) <= t2)
+        return true;
+    }
   }
   return false;
 }

@@ -1,9 +1,9 @@
 #pragma once
 // Distances from points to a triangle mesh, and which points lie inside it (generalized winding
 // number, Jacobson et al. 2013: exact for closed meshes, and a graceful "mostly enclosed" answer
-// for open ones — a point counts as inside where the winding number exceeds 1/2). Brute force
-// over the triangles behind an axis-aligned box test: for generating data and for metrics, not a
-// hot loop.
+// for open ones — a point counts as inside where the winding number exceeds 1/2). Distances
+// search a bounding-box hierarchy of the triangles; the winding number sums over all of them.
+// For generating data and for metrics, not a hot loop.
 #include <Eigen/Core>
 #include <cstdint>
 #include <span>
@@ -26,13 +26,22 @@ class MeshDistance {
   bool near_surface(const Eigen::Vector3d& p, double threshold) const;
 
  private:
-  // Squared distance from p to the bounding box of triangle `face`: a lower bound on its distance.
-  double box_distance2(const Eigen::Vector3d& p, std::size_t face) const;
+  // A node of the hierarchy: the box of its triangles. A leaf holds `count` > 0 of them,
+  // order_[first, first + count); an inner node (count 0) has its children at nodes_[first] and
+  // nodes_[first + 1].
+  struct Node {
+    Eigen::Vector3d lo, hi;
+    std::uint32_t first = 0, count = 0;
+  };
+  void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end);
+  double squared_distance_to(const Eigen::Vector3d& p, std::uint32_t face) const;
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::uint32_t> faces_;
   Eigen::Vector3d lo_, hi_;
   std::vector<Eigen::Vector3d> face_lo_, face_hi_;  // per triangle
+  std::vector<std::uint32_t> order_;                // triangles in leaf order
+  std::vector<Node> nodes_;                         // nodes_[0] is the root
 };
 
 // The closest point of triangle (a, b, c) to p.
