@@ -10,8 +10,10 @@
 #include "hit/bundle.h"
 #include "io/image_io.h"
 #include "io/npy.h"
+#include "io/triangle_mesh.h"
 #include "shared_data.h"
 #include "support/files.h"
+#include "support/ground_truth.h"
 #include "support/test_context.h"
 #include "synth/generator.h"
 #include "synth/objects.h"
@@ -326,4 +328,41 @@ TEST_CASE("synth: timelines sampled from the published files", "[data][synth][no
   REQUIRE_FALSE(summary.sampled_from.empty());
   const auto b = copvk::hit::load_bundle(tmp / "hit");
   REQUIRE(b.frames.size() >= 60);
+}
+
+TEST_CASE("synth: every fingertip of the EPIC cup's generated grasps touches it",
+          "[data][synth][not-sanitized]") {
+  if (!shared_data_available()) return;
+  // Seeds whose grasp at the one best-facing site closed fingers in the air beside the handle:
+  // the index and little finger 1.1 and 2.0 cm off (2031), the thumb 3.8-3.9 cm (2032, 1012).
+  for (std::uint64_t seed : {2031, 2032, 1012}) {
+    INFO("seed " << seed);
+    copvk::test::TempDir tmp;
+    auto o = options(tmp / "hit", 30, copvk::synth::NoiseLevel::Low, seed);
+    o.object_mesh = "../shared/data/objects/epic/cup.obj";
+    o.category = "cup";
+    o.timeline = "stable:30";
+    generate(o);
+    const copvk::hit::Bundle b = copvk::hit::load_bundle(tmp / "hit");
+    REQUIRE(b.segments.size() == 1);
+    const copvk::io::TriangleMesh cup = copvk::io::load_mesh(b.object.mesh);
+    std::vector<double> vertices(cup.vertices.begin(), cup.vertices.end());
+    for (double& x : vertices) x *= b.object.metres_per_unit;
+    const copvk::MeshDistance surface(vertices, cup.faces);
+    // The first frame holds the grasp as planned (later ones move the fingers a little).
+    const std::string& side = *b.segments[0].hand;
+    const auto& hand = b.ground_truth->hands.at(side);
+    const auto& topology = b.hands.at(side).topology;
+    const Eigen::Isometry3d object_from_camera = copvk::test::truth_in_camera(b, 0).inverse();
+    for (std::uint32_t r = 0; r < topology.fingertip_regions; ++r) {
+      double gap = 1;
+      for (std::uint32_t v : topology.contact_regions[r]) {
+        const float* p = &hand.vertices[3 * v];
+        gap = std::min(
+            gap, surface.unsigned_distance(object_from_camera * Eigen::Vector3d(p[0], p[1], p[2])));
+      }
+      INFO("fingertip region " << r);
+      CHECK(gap < 0.003);
+    }
+  }
 }
