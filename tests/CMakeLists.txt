@@ -66,8 +66,10 @@ if(COPVK_SANITIZE)
   # The sanitizer pass (scripts/test.sh): one ctest per test file, not per case, since loading
   # the test binary's 260 shared libraries under AddressSanitizer takes 0.7 s a process. Cases
   # tagged [not-sanitized] only generate more of what other cases already run under the
-  # sanitizers and are left to the Release pass, as are the command-line scripts. A file with a
-  # [data] case reports "skipped" (77) where ../shared/data is absent, its other cases run.
+  # sanitizers and are left to the Release pass, which registers every case, as are the
+  # command-line scripts; so the filter below leaves nothing unrun. `~[.]` keeps out Catch's
+  # hidden cases, as the Release pass does ([.mano] needs the user's own MANO model). A file
+  # with a [data] case reports "skipped" (77) where ../shared/data is absent, its other cases run.
   foreach(file ${copvk_test_files})
     get_filename_component(stem ${file} NAME_WE)
     add_test(NAME ${stem}

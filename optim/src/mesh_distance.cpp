@@ -90,11 +90,9 @@ void MeshDistance::build(std::uint32_t node, std::uint32_t begin, std::uint32_t 
   build(children + 1, mid, end);
 }
 
-double MeshDistance::squared_distance_to(const Eigen::Vector3d& p, std::uint32_t face) const {
-  const Eigen::Vector3d q =
-      closest_point_on_triangle(p, vertices_[faces_[3 * face]], vertices_[faces_[3 * face + 1]],
-                                vertices_[faces_[3 * face + 2]]);
-  return (q - p).squaredNorm();
+Eigen::Vector3d MeshDistance::closest_on(const Eigen::Vector3d& p, std::uint32_t face) const {
+  return closest_point_on_triangle(p, vertices_[faces_[3 * face]], vertices_[faces_[3 * face + 1]],
+                                   vertices_[faces_[3 * face + 2]]);
 }
 
 // Ericson, Real-Time Collision Detection, 5.1.5: by the Voronoi region of p.
@@ -140,8 +138,7 @@ double MeshDistance::unsigned_distance(const Eigen::Vector3d& p, Eigen::Vector3d
     for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
       const std::uint32_t f = order_[i];
       if (box_distance2(p, face_lo_[f], face_hi_[f]) >= best) continue;
-      const Eigen::Vector3d q = closest_point_on_triangle(
-          p, vertices_[faces_[3 * f]], vertices_[faces_[3 * f + 1]], vertices_[faces_[3 * f + 2]]);
+      const Eigen::Vector3d q = closest_on(p, f);
       const double d = (q - p).squaredNorm();
       if (d < best) {
         best = d;
@@ -194,7 +191,8 @@ bool MeshDistance::near_surface(const Eigen::Vector3d& p, double threshold) cons
     }
     for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
       const std::uint32_t f = order_[i];
-      if (box_distance2(p, face_lo_[f], face_hi_[f]) <= t2 && squared_distance_to(p, f) <= t2)
+      if (box_distance2(p, face_lo_[f], face_hi_[f]) <= t2 &&
+          (closest_on(p, f) - p).squaredNorm() <= t2)
         return true;
     }
   }

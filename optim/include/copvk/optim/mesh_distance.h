@@ -34,7 +34,7 @@ class MeshDistance {
     std::uint32_t first = 0, count = 0;
   };
   void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end);
-  double squared_distance_to(const Eigen::Vector3d& p, std::uint32_t face) const;
+  Eigen::Vector3d closest_on(const Eigen::Vector3d& p, std::uint32_t face) const;
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::uint32_t> faces_;
