@@ -28,7 +28,7 @@
 layout(local_size_x = 64) in;
 layout(binding = 0) uniform samplerBuffer posed_texels;
 layout(binding = 1) uniform samplerBuffer pose_texels;
-layout(binding = 2) uniform samplerBuffer contact_texels;
+layout(binding = 2) uniform samplerBuffer contact_texels;  // per contact vertex: PACKED texels
 layout(std430, binding = 3) writeonly buffer Grad { vec4 grad_out[]; };
 layout(std430, binding = 4) writeonly buffer Partials { float partials[]; };
 
@@ -37,6 +37,11 @@ const float PADDING = 3.0e38;
 // T, a specialization constant: slots from T on and the comparators that reach them (no-ops,
 // since padding stays last) compile away.
 layout(constant_id = 0) const uint T = SORT_N;
+// A contact vertex's T positions, packed 4 floats to a texel: each texel fetch costs lavapipe a
+// load per lane, so 3T/4 of them rather than T.
+const uint PACKED = (3u * T + 3u) / 4u;
+#define PACKED_MAX ((3u * SORT_N + 3u) / 4u)
+#define PACKED_FLOAT(f) packed[(f) / 4u][(f) % 4u]
 float lambda[SORT_N];
 float total_weight;
 
@@ -52,12 +57,14 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
     w[s] = lambda[s];                               \
   }
   FOR_EACH_SORT_SLOT(LOAD_PAIR)
+// Selects rather than min and max: lavapipe gives GLSL's min and max NaN semantics at two
+// extra instructions each, and x holds no NaN (E_SG 76 -> 71 ms at T = 30).
 #define CE(a, b, n)                 \
   if (b < T) {                      \
     bool swap = x[a] > x[b];        \
     swapped[n] = swap;              \
-    float lo = min(x[a], x[b]);     \
-    x[b] = max(x[a], x[b]);         \
+    float lo = swap ? x[b] : x[a];  \
+    x[b] = swap ? x[a] : x[b];      \
     x[a] = lo;                      \
     float wa = swap ? w[b] : w[a];  \
     w[b] = swap ? w[a] : w[b];      \
@@ -122,39 +129,41 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
   return energy;
 }
 
-// Two object vertices per invocation share each contact vertex's fetches.
+// One object vertex per invocation: with two (sharing each contact vertex's fetches) the
+// spilled sort state outgrew a 32 KiB L1 cache on lavapipe, 73 against 54 ms (docs/benchmarks.md).
 void main() {
   uint k = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
-  uint v0 = 2u * gl_GlobalInvocationID.x, v1 = v0 + 1u;
-  vec3 o0[SORT_N], o1[SORT_N], grad0[SORT_N], grad1[SORT_N];
+  uint v = gl_GlobalInvocationID.x;
+  vec3 o[SORT_N], grad[SORT_N];
   total_weight = 0.0;
 #define LOAD_FRAME(s)                                                                 \
   {                                                                                   \
     uint kt = k * T + min(s, T - 1u);                                                 \
-    o0[s] = texelFetch(posed_texels, int(kt * V + min(v0, V - 1u))).xyz;              \
-    o1[s] = texelFetch(posed_texels, int(kt * V + min(v1, V - 1u))).xyz;              \
+    o[s] = texelFetch(posed_texels, int(kt * V + min(v, V - 1u))).xyz;                \
     lambda[s] = s < T ? texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y : 0.0;  \
     total_weight += lambda[s];                                                        \
-    grad0[s] = vec3(0.0);                                                             \
-    grad1[s] = vec3(0.0);                                                             \
+    grad[s] = vec3(0.0);                                                              \
   }
   FOR_EACH_SORT_SLOT(LOAD_FRAME)
-  float energy0 = 0.0, energy1 = 0.0;
+  float energy = 0.0;
   for (uint c = 0u; c < C; ++c) {
     vec3 h[SORT_N];
-#define LOAD_CONTACT(s) h[s] = texelFetch(contact_texels, int(min(s, T - 1u) * C + c)).xyz;
+    vec4 packed[PACKED_MAX];
+#define FETCH_PACKED(s) \
+  if (s < PACKED) packed[min(s, PACKED_MAX - 1u)] = texelFetch(contact_texels, int(c * PACKED + s));
+    FOR_EACH_SORT_SLOT(FETCH_PACKED)
+#define LOAD_CONTACT(s)                                                     \
+  {                                                                         \
+    uint f = 3u * min(s, T - 1u);                                           \
+    h[s] = vec3(PACKED_FLOAT(f), PACKED_FLOAT(f + 1u), PACKED_FLOAT(f + 2u)); \
+  }
     FOR_EACH_SORT_SLOT(LOAD_CONTACT)
-    energy0 += pair_energy(h, o0, grad0);
-    energy1 += pair_energy(h, o1, grad1);
+    energy += pair_energy(h, o, grad);
   }
-#define STORE(s)                                                                              \
-  if (s < T) {                                                                                \
-    if (v0 < V) grad_out[(k * T + s) * V + v0] = vec4((2.0 * gp.sg_scale) * grad0[s], 0.0);  \
-    if (v1 < V) grad_out[(k * T + s) * V + v1] = vec4((2.0 * gp.sg_scale) * grad1[s], 0.0);  \
-  }
+#define STORE(s) \
+  if (s < T && v < V) grad_out[(k * T + s) * V + v] = vec4((2.0 * gp.sg_scale) * grad[s], 0.0);
   FOR_EACH_SORT_SLOT(STORE)
-  float mine = (v0 < V ? energy0 : 0.0) + (v1 < V ? energy1 : 0.0);
-  float total = subgroupAdd(gp.sg_scale * mine);
+  float total = subgroupAdd(v < V ? gp.sg_scale * energy : 0.0);
   uint index = (k * gl_NumWorkGroups.x + gl_WorkGroupID.x) * MAX_SUBGROUPS + gl_SubgroupID;
   if (subgroupElect()) partials[index] = total;
 }

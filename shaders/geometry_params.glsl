@@ -12,6 +12,7 @@ layout(push_constant) uniform GeometryParams {
   float pull_weight; // 0.1
   uint n_fingertip_contacts; // contact vertices of the fingertip regions, which come first
   uint n_clusters;   // clusters of object vertices for E_pull's nearest-vertex search
+  uint frame;        // the frame of a per-frame dispatch (E_push)
 } gp;
 
 // A pose texel block: rows of R | t (T_hand_from_object), then (scale, lambda_f, 0, 0).

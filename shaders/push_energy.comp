@@ -5,13 +5,17 @@
 // 0.1 lambda_f relu(-score) / V. The neighbour choice is piecewise constant, so the gradient
 // flows through the score only: -(0.1 lambda_f / V) mean_i n_i where score <= 0 (where PyTorch's
 // clamp_max passes it). Fewer than 3 contact vertices: the mean is over those there are.
+// One dispatch per frame (gp.frame), whose contact vertices are a uniform buffer; the loop over
+// them is unrolled (CONTACTS is a specialization constant), so every load has a constant offset
+// and lavapipe makes it once per subgroup rather than once per lane.
 #extension GL_KHR_shader_subgroup_arithmetic : require
-#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_EXT_control_flow_attributes : require
 #include "geometry_params.glsl"
 layout(local_size_x = 64) in;
+layout(constant_id = 0) const uint CONTACTS = 1u;
 layout(binding = 0) uniform samplerBuffer posed_texels;
 layout(binding = 1) uniform samplerBuffer pose_texels;
-layout(binding = 2) uniform samplerBuffer contact_texels;
+layout(std140, binding = 2) uniform FrameContacts { vec4 frame_contact[CONTACTS]; };
 layout(binding = 3) uniform samplerBuffer contact_normal_texels;
 layout(std430, binding = 4) writeonly buffer Grad { vec4 grad_out[]; };
 layout(std430, binding = 5) writeonly buffer Partials { float partials[]; };
@@ -40,9 +44,8 @@ float push_of(vec3 o, Nearest3 n, uint kt, uint t, out vec3 grad) {
   float score = 0.0;
   vec3 normal_sum = vec3(0.0);
   for (uint i = 0u; i < near; ++i) {
-    int at = int(t * C + idx[i]);
-    vec3 nh = texelFetch(contact_normal_texels, at).xyz;
-    score += dot(o - texelFetch(contact_texels, at).xyz, nh);
+    vec3 nh = texelFetch(contact_normal_texels, int(t * C + idx[i])).xyz;
+    score += dot(o - frame_contact[idx[i]].xyz, nh);
     normal_sum += nh;
   }
   float lambda = texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y;
@@ -54,37 +57,19 @@ float push_of(vec3 o, Nearest3 n, uint kt, uint t, out vec3 grad) {
   return pushing ? -w * score : 0.0;
 }
 
-// Two object vertices per invocation share each contact vertex's fetch.
+// Two object vertices per invocation share each contact vertex's load.
 void main() {
-  uint kt = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
+  uint t = gp.frame, kt = gl_GlobalInvocationID.y * gp.n_frames + t, V = gp.n_vertices;
   uint v0 = 2u * gl_GlobalInvocationID.x, v1 = v0 + 1u;
-  uint t = kt % gp.n_frames;
   vec3 o0 = texelFetch(posed_texels, int(kt * V + min(v0, V - 1u))).xyz;
   vec3 o1 = texelFetch(posed_texels, int(kt * V + min(v1, V - 1u))).xyz;
   const float FAR = 3.0e38;
   Nearest3 n0 = Nearest3(FAR, FAR, FAR, 0u, 0u, 0u), n1 = n0;
-#define VISIT(cc)                                                 \
-  {                                                               \
-    vec3 h = texelFetch(contact_texels, int(t * C + (cc))).xyz;   \
-    visit(n0, o0, h, cc);                                         \
-    visit(n1, o1, h, cc);                                         \
+  [[unroll]] for (uint c = 0u; c < CONTACTS; ++c) {
+    vec3 h = frame_contact[c].xyz;
+    visit(n0, o0, h, c);
+    visit(n1, o1, h, c);
   }
-  uint c4 = 0u;
-  if (gl_SubgroupSize >= 8u) {
-    // Each of 8 lanes fetches one of the next 8 contact vertices for the whole subgroup.
-    for (; c4 + 8u <= C; c4 += 8u) {
-      vec3 mine = texelFetch(contact_texels, int(t * C + c4 + (gl_SubgroupInvocationID & 7u))).xyz;
-#define SHARED_VISIT(j)                          \
-  {                                              \
-    vec3 h = subgroupBroadcast(mine, j);         \
-    visit(n0, o0, h, c4 + j);                    \
-    visit(n1, o1, h, c4 + j);                    \
-  }
-      SHARED_VISIT(0u) SHARED_VISIT(1u) SHARED_VISIT(2u) SHARED_VISIT(3u)
-      SHARED_VISIT(4u) SHARED_VISIT(5u) SHARED_VISIT(6u) SHARED_VISIT(7u)
-    }
-  }
-  for (; c4 < C; ++c4) VISIT(c4)
   vec3 g0, g1;
   float e0 = push_of(o0, n0, kt, t, g0), e1 = push_of(o1, n1, kt, t, g1);
   if (v0 < V) grad_out[kt * V + v0] = vec4(g0, 0.0);

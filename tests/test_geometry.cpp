@@ -375,6 +375,18 @@ TEST_CASE("bad geometry input is rejected with clear errors", "[geometry][errors
   bad = s.hand;
   bad.fingertip_regions = 9;
   CHECK_THROWS_WITH(energies.set_hand(bad), Contains("9 fingertip regions"));
+  // E_push reads a frame's contact vertices as one uniform buffer.
+  const std::uint32_t too_many = test::context().limits().max_uniform_buffer_range / 16 + 1;
+  HandContacts huge;
+  huge.frames = 1;
+  huge.region_offsets = {0, too_many};
+  huge.fingertip_regions = 1;
+  huge.positions.assign(std::size_t(too_many) * 3, 0.01f);
+  huge.normals.assign(std::size_t(too_many) * 3, 0.0f);
+  huge.frame_weights = {1.0f};
+  CHECK_THROWS_WITH(energies.set_hand(huge),
+                    Contains(std::to_string(too_many) + " contact vertices") &&
+                        Contains("uniform buffers hold at most"));
   energies.set_hand(s.hand);
   auto poses = s.poses;
   poses[2][5] = std::numeric_limits<float>::infinity();

@@ -59,12 +59,13 @@ VkDescriptorSet CommandStream::allocate_set(VkDescriptorSetLayout layout) {
     if (pools_used_ == 0 || pools_used_ > pools_.size()) {
       if (pools_used_ == 0) pools_used_ = 1;
       if (pools_used_ > pools_.size()) {
-        VkDescriptorPoolSize sizes[2] = {
+        VkDescriptorPoolSize sizes[3] = {
             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSetsPerPool * kBuffersPerSet},
-            {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kSetsPerPool * kBuffersPerSet}};
+            {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, kSetsPerPool * kBuffersPerSet},
+            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSetsPerPool * kBuffersPerSet}};
         VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         info.maxSets = kSetsPerPool;
-        info.poolSizeCount = 2;
+        info.poolSizeCount = 3;
         info.pPoolSizes = sizes;
         VkDescriptorPool pool = VK_NULL_HANDLE;
         check_vk(vk.vkCreateDescriptorPool(context_.device(), &info, nullptr, &pool),
@@ -142,7 +143,8 @@ void CommandStream::bind(const ComputePipeline& pipeline,
       views.push_back(b->texel_view(format));
       w.pTexelBufferView = &views.back();
     } else {
-      w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      w.descriptorType = pipeline.is_uniform(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
       w.pBufferInfo = &infos.back();
     }

@@ -8,12 +8,13 @@ namespace copvk {
 ComputePipeline::ComputePipeline(const Context& context, const std::string& shader_name,
                                  std::uint32_t bindings, std::uint32_t push_constant_bytes,
                                  const std::vector<std::uint32_t>& specialization,
-                                 const TexelBindings& texels)
+                                 const TexelBindings& texels, const UniformBindings& uniforms)
     : context_(context),
       name_(shader_name),
       bindings_(bindings),
       push_bytes_(push_constant_bytes),
-      texels_(texels) {
+      texels_(texels),
+      uniforms_(uniforms) {
   const auto& vk = context.vk();
   const VkDevice device = context.device();
   const auto words = shaders::spirv(shader_name);
@@ -23,7 +24,8 @@ ComputePipeline::ComputePipeline(const Context& context, const std::string& shad
     layout_bindings[i].binding = i;
     layout_bindings[i].descriptorType = texel_format(i) != VK_FORMAT_UNDEFINED
                                             ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
-                                            : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+                                        : is_uniform(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     layout_bindings[i].descriptorCount = 1;
     layout_bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }

@@ -70,6 +70,7 @@ PhysicalDeviceFacts inspect(const InstanceFunctions& vk, VkPhysicalDevice pd, st
   DeviceLimits& limits = facts.limits;
   limits.max_storage_buffer_range = props.properties.limits.maxStorageBufferRange;
   limits.max_texel_buffer_elements = props.properties.limits.maxTexelBufferElements;
+  limits.max_uniform_buffer_range = props.properties.limits.maxUniformBufferRange;
   for (int i = 0; i < 3; ++i)
     limits.max_workgroup_count[i] = props.properties.limits.maxComputeWorkGroupCount[i];
   limits.subgroup_size = subgroup.subgroupSize;

@@ -21,9 +21,9 @@ namespace {
 struct GeometryParams {
   std::uint32_t n_inits, n_frames, n_vertices, n_contacts, n_fingertips;
   float sg_scale, push_weight, pull_weight;
-  std::uint32_t n_fingertip_contacts, n_clusters;
+  std::uint32_t n_fingertip_contacts, n_clusters, frame;
 };
-static_assert(sizeof(GeometryParams) == 40);
+static_assert(sizeof(GeometryParams) == 44);
 
 constexpr std::uint32_t kGroup = 64;        // local_size_x of the geometry shaders
 constexpr std::uint32_t kPoseTexels = 4;    // POSE_TEXELS
@@ -61,6 +61,17 @@ Buffer upload(const Context& c, const std::vector<T>& values) {
   return b;
 }
 
+// Each contact vertex's positions over the T frames, xyz after xyz, padded to whole texels
+// (shaders/contact_consistency.comp's PACKED).
+std::vector<float> packed_by_contact(const HandContacts& h) {
+  const std::size_t C = h.contacts(), T = h.frames, stride = (3 * T + 3) / 4 * 4;
+  std::vector<float> out(std::max<std::size_t>(C, 1) * stride, 0.0f);
+  for (std::size_t c = 0; c < C; ++c)
+    for (std::size_t t = 0; t < T; ++t)
+      std::copy_n(h.positions.data() + 3 * (t * C + c), 3, out.data() + c * stride + 3 * t);
+  return out;
+}
+
 }  // namespace
 
 struct GeometryEnergies::Impl {
@@ -69,12 +80,15 @@ struct GeometryEnergies::Impl {
   Buffer vertices, normals;
   VertexClusters clusters;
   Buffer cluster_spheres, cluster_offsets, cluster_members;
-  ComputePipeline pose, push, pull_nearest, pull;
+  ComputePipeline pose, pull_nearest, pull;
   std::map<std::uint32_t, std::unique_ptr<ComputePipeline>> consistency;  // by T
+  std::map<std::uint32_t, std::unique_ptr<ComputePipeline>> push;         // by C
   CommandStream stream;
 
   HandContacts hand;
   Buffer contacts, contact_normals, region_offsets;
+  std::vector<Buffer> frame_contacts;  // per frame, E_push's uniform buffers
+  Buffer packed_contacts;              // per contact vertex, its T positions: E_SG's
   std::map<std::string, Buffer> pool;
 
   Impl(const Context& c, std::span<const float> v, std::span<const float> n)
@@ -87,8 +101,6 @@ struct GeometryEnergies::Impl {
         cluster_offsets(upload(c, clusters.offsets)),
         cluster_members(upload(c, clusters.order)),
         pose(c, "pose_object", 5, sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
-        push(c, "push_energy", 6, sizeof(GeometryParams), {},
-             {{0, kF4}, {1, kF4}, {2, kF4}, {3, kF4}}),
         pull_nearest(c, "pull_nearest", 8, sizeof(GeometryParams), {},
                      {{0, kF4}, {1, kF4}, {2, kF4}, {3, kF4}, {4, kF4}, {5, kU1}, {6, kF4}}),
         pull(c, "pull_energy", 4, sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
@@ -101,6 +113,15 @@ struct GeometryEnergies::Impl {
           ctx, "contact_consistency_" + std::to_string(sort_size(frames)), 5,
           sizeof(GeometryParams), std::vector<std::uint32_t>{frames},
           TexelBindings{{0, kF4}, {1, kF4}, {2, kF4}});
+    return *slot;
+  }
+
+  const ComputePipeline& push_pipeline(std::uint32_t contacts) {
+    auto& slot = push[contacts];
+    if (!slot)
+      slot = std::make_unique<ComputePipeline>(
+          ctx, "push_energy", 6, sizeof(GeometryParams), std::vector<std::uint32_t>{contacts},
+          TexelBindings{{0, kF4}, {1, kF4}, {3, kF4}}, UniformBindings{2});
     return *slot;
   }
 
@@ -126,6 +147,11 @@ struct GeometryEnergies::Impl {
       fail_input("hand contacts: " + std::to_string(h.fingertip_regions) +
                  " fingertip regions but only " + std::to_string(regions) + " regions");
     const std::size_t c = h.contacts();
+    if (c * 16 > ctx.limits().max_uniform_buffer_range)
+      fail_input("hand contacts: " + std::to_string(c) + " contact vertices; this device's " +
+                 std::to_string(ctx.limits().max_uniform_buffer_range) +
+                 "-byte uniform buffers hold at most " +
+                 std::to_string(ctx.limits().max_uniform_buffer_range / 16) + " per frame");
     if (h.positions.size() != std::size_t(h.frames) * c * 3)
       fail_input("hand contacts: positions hold " + std::to_string(h.positions.size()) +
                  " values; expected T x C x 3 = " + std::to_string(std::size_t(h.frames) * c * 3));
@@ -146,7 +172,14 @@ struct GeometryEnergies::Impl {
     contact_normals = upload_vec4(ctx, h.normals);
     region_offsets = Buffer(ctx, h.region_offsets.size() * 4, MemoryUse::Upload);
     std::memcpy(region_offsets.mapped(), h.region_offsets.data(), h.region_offsets.size() * 4);
-    consistency_pipeline(h.frames);  // compiled here rather than in the first evaluation
+    packed_contacts = upload(ctx, packed_by_contact(h));
+    frame_contacts.clear();
+    for (std::uint32_t t = 0; t < h.frames; ++t)
+      frame_contacts.push_back(upload_vec4(
+          ctx, std::span<const float>(h.positions).subspan(std::size_t(t) * c * 3, c * 3)));
+    // Compiled here rather than in the first evaluation.
+    consistency_pipeline(h.frames);
+    if (c > 0) push_pipeline(static_cast<std::uint32_t>(c));
   }
 
   GeometryResult evaluate(std::span<const std::array<float, 16>> poses,
@@ -205,7 +238,8 @@ struct GeometryEnergies::Impl {
                      kPhysicalWeight * terms.physical_weight,
                      kPhysicalWeight * terms.physical_weight,
                      hand.region_offsets[R],
-                     static_cast<std::uint32_t>(clusters.offsets.size() - 1)};
+                     static_cast<std::uint32_t>(clusters.offsets.size() - 1),
+                     0};
 
     const Buffer& pose_buf = buffer("poses", kt_n * kPoseTexels * 16, MemoryUse::Upload);
     float* pb = pose_buf.as<float>();
@@ -221,7 +255,7 @@ struct GeometryEnergies::Impl {
     const std::uint32_t groups_x = div_up(nv, kGroup);
     const std::size_t max_subgroups = kGroup;  // per workgroup, for any subgroup size
     const std::uint32_t pair_groups_x = div_up(nv, 2 * kGroup);  // two vertices per invocation
-    const std::size_t sg_partials_n = n * pair_groups_x * max_subgroups;
+    const std::size_t sg_partials_n = n * groups_x * max_subgroups;
     const std::size_t push_partials_n = kt_n * pair_groups_x * max_subgroups;
     const Buffer* sg_grad = nullptr;
     const Buffer* sg_partials = nullptr;
@@ -236,16 +270,23 @@ struct GeometryEnergies::Impl {
       sg_grad = &buffer("sg_grad", vertices_bytes, MemoryUse::Readback);
       sg_partials = &buffer("sg_partials", sg_partials_n * 4, MemoryUse::Readback);
       stream.fill(*sg_partials, 0, sg_partials_n * 4);
-      stream.dispatch(consistency_pipeline(T), {&posed, &pose_buf, &contacts, sg_grad, sg_partials},
-                      &p, pair_groups_x, k_n);
+      stream.dispatch(consistency_pipeline(T),
+                      {&posed, &pose_buf, &packed_contacts, sg_grad, sg_partials}, &p, groups_x,
+                      k_n);
     }
     if (terms.push) {
       push_grad = &buffer("push_grad", vertices_bytes, MemoryUse::Readback);
       push_partials = &buffer("push_partials", push_partials_n * 4, MemoryUse::Readback);
       stream.fill(*push_partials, 0, push_partials_n * 4);
-      stream.dispatch(push,
-                      {&posed, &pose_buf, &contacts, &contact_normals, push_grad, push_partials},
-                      &p, pair_groups_x, static_cast<std::uint32_t>(kt_n));
+      if (C == 0) stream.fill(*push_grad, 0, vertices_bytes);  // no neighbours: E_push = 0
+      for (std::uint32_t t = 0; C > 0 && t < T; ++t) {
+        GeometryParams frame = p;
+        frame.frame = t;
+        stream.dispatch(
+            push_pipeline(C),
+            {&posed, &pose_buf, &frame_contacts[t], &contact_normals, push_grad, push_partials},
+            &frame, pair_groups_x, k_n);
+      }
     }
     if (terms.pull && R > 0) {
       const std::uint32_t F = p.n_fingertip_contacts;
@@ -271,7 +312,7 @@ struct GeometryEnergies::Impl {
     }
     if (sg_partials) {
       const float* s = sg_partials->as<float>();
-      const std::size_t per_init = pair_groups_x * max_subgroups;
+      const std::size_t per_init = groups_x * max_subgroups;
       for (std::size_t i = 0; i < sg_partials_n; ++i)
         out.stable_grasp[first + i / per_init] += s[i];
     }

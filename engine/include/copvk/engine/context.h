@@ -34,6 +34,7 @@ struct BorrowedVulkan {
 struct DeviceLimits {
   std::uint64_t max_storage_buffer_range = 0;
   std::uint64_t max_texel_buffer_elements = 0;
+  std::uint32_t max_uniform_buffer_range = 0;
   std::uint32_t max_workgroup_count[3] = {0, 0, 0};
   std::uint32_t subgroup_size = 0;
   float timestamp_period_ns = 0;  // 0 when the queue has no timestamps
