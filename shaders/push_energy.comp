@@ -25,16 +25,25 @@ struct Nearest3 {
   uint i0, i1, i2;
 };
 
+// Insertion of (d, c) by compare-exchanges: each mask is used as soon as it is made, so that few
+// are live at once (llvmpipe keeps them in AVX-512's 8 mask registers and spills the rest).
+// Strict comparisons keep ties in index order, as brute force has them.
 void visit(inout Nearest3 n, vec3 o, vec3 h, uint c) {
   vec3 e = o - h;
   float d = dot(e, e);
-  bool b0 = d < n.d0, b1 = d < n.d1, b2 = d < n.d2;
-  n.d2 = b1 ? n.d1 : (b2 ? d : n.d2);
-  n.i2 = b1 ? n.i1 : (b2 ? c : n.i2);
-  n.d1 = b0 ? n.d0 : (b1 ? d : n.d1);
-  n.i1 = b0 ? n.i0 : (b1 ? c : n.i1);
-  n.d0 = b0 ? d : n.d0;
-  n.i0 = b0 ? c : n.i0;
+  bool in2 = d < n.d2;
+  n.d2 = in2 ? d : n.d2;
+  n.i2 = in2 ? c : n.i2;
+  bool up1 = n.d2 < n.d1;
+  float d1 = up1 ? n.d2 : n.d1;
+  uint i1 = up1 ? n.i2 : n.i1;
+  n.d2 = up1 ? n.d1 : n.d2;
+  n.i2 = up1 ? n.i1 : n.i2;
+  bool up0 = d1 < n.d0;
+  n.d1 = up0 ? n.d0 : d1;
+  n.i1 = up0 ? n.i0 : i1;
+  n.d0 = up0 ? d1 : n.d0;
+  n.i0 = up0 ? i1 : n.i0;
 }
 
 // E_push of one posed vertex o from its 3 nearest contact vertices; dE/do into grad.
