@@ -129,8 +129,8 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
   return energy;
 }
 
-// One object vertex per invocation: with two (sharing each contact vertex's fetches) the
-// spilled sort state outgrew a 32 KiB L1 cache on lavapipe, 73 against 54 ms (docs/benchmarks.md).
+// One object vertex per invocation: with two, sharing each contact vertex's fetches, the spilled
+// sort state outgrew a 32 KiB L1 cache on lavapipe (73 against 51.5 ms, docs/benchmarks.md).
 void main() {
   uint k = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
   uint v = gl_GlobalInvocationID.x;

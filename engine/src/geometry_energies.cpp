@@ -254,9 +254,9 @@ struct GeometryEnergies::Impl {
     const Buffer& posed_clustered = buffer("posed_clustered", vertices_bytes, MemoryUse::Device);
     const std::uint32_t groups_x = div_up(nv, kGroup);
     const std::size_t max_subgroups = kGroup;  // per workgroup, for any subgroup size
-    const std::uint32_t pair_groups_x = div_up(nv, 2 * kGroup);  // two vertices per invocation
+    const std::uint32_t push_groups_x = div_up(nv, 2 * kGroup);  // E_push: two vertices each
     const std::size_t sg_partials_n = n * groups_x * max_subgroups;
-    const std::size_t push_partials_n = kt_n * pair_groups_x * max_subgroups;
+    const std::size_t push_partials_n = kt_n * push_groups_x * max_subgroups;
     const Buffer* sg_grad = nullptr;
     const Buffer* sg_partials = nullptr;
     const Buffer* push_grad = nullptr;
@@ -285,7 +285,7 @@ struct GeometryEnergies::Impl {
         stream.dispatch(
             push_pipeline(C),
             {&posed, &pose_buf, &frame_contacts[t], &contact_normals, push_grad, push_partials},
-            &frame, pair_groups_x, k_n);
+            &frame, push_groups_x, k_n);
       }
     }
     if (terms.pull && R > 0) {
@@ -318,7 +318,7 @@ struct GeometryEnergies::Impl {
     }
     if (push_partials) {
       const float* s = push_partials->as<float>();
-      const std::size_t per_init = std::size_t(T) * pair_groups_x * max_subgroups;
+      const std::size_t per_init = std::size_t(T) * push_groups_x * max_subgroups;
       for (std::size_t i = 0; i < push_partials_n; ++i) out.push[first + i / per_init] += s[i];
     }
     if (pull_out) {
