@@ -43,11 +43,6 @@ MeshDistance::MeshDistance(std::span<const double> vertices, std::span<const std
   for (std::uint32_t f : faces_)
     if (f >= vertices_.size())
       throw std::invalid_argument("mesh distance: face index out of range");
-  lo_ = hi_ = vertices_[faces_[0]];
-  for (std::uint32_t f : faces_) {
-    lo_ = lo_.cwiseMin(vertices_[f]);
-    hi_ = hi_.cwiseMax(vertices_[f]);
-  }
   for (std::size_t f = 0; f < faces_.size(); f += 3) {
     const Eigen::Vector3d &a = vertices_[faces_[f]], &b = vertices_[faces_[f + 1]],
                           &c = vertices_[faces_[f + 2]];
@@ -164,7 +159,8 @@ double MeshDistance::winding_number(const Eigen::Vector3d& p) const {
 }
 
 bool MeshDistance::inside(const Eigen::Vector3d& p) const {
-  if ((p.array() < lo_.array()).any() || (p.array() > hi_.array()).any()) return false;
+  const Node& root = nodes_[0];  // the box of every triangle
+  if ((p.array() < root.lo.array()).any() || (p.array() > root.hi.array()).any()) return false;
   return winding_number(p) > 0.5;
 }
 

@@ -38,7 +38,6 @@ class MeshDistance {
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::uint32_t> faces_;
-  Eigen::Vector3d lo_, hi_;
   std::vector<Eigen::Vector3d> face_lo_, face_hi_;  // per triangle
   std::vector<std::uint32_t> order_;                // triangles in leaf order
   std::vector<Node> nodes_;                         // nodes_[0] is the root
