@@ -1,8 +1,11 @@
 // `copvk grasps`: the paper's stable-grasp extraction on generated bundles, whose timelines are
-// known, and the contact sets recomputed from the ground truth.
+// known, the contact sets recomputed from the ground truth, and the fingertips' gaps.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "hit/bundle.h"
+#include "hit/fingertip_gaps.h"
 #include "hit/grasp_timeline.h"
 #include "support/files.h"
 #include "support/test_context.h"
@@ -83,4 +86,57 @@ TEST_CASE("grasps: a bundle without ground-truth hands is a clear error", "[gras
   b.directory = "somewhere";
   CHECK_THAT(copvk::test::error_message([&] { copvk::hit::ground_truth_contacts(b); }),
              Catch::Contains("somewhere: the bundle has no ground-truth hands"));
+}
+
+TEST_CASE("grasps: fingertip gaps agree with the contact sets' 1 cm rule", "[grasps]") {
+  copvk::test::TempDir tmp;
+  const auto b = generated(tmp, 4, 40);
+  const auto contacts = copvk::hit::ground_truth_contacts(b);
+  const auto gaps = copvk::hit::fingertip_gaps(b);
+  REQUIRE_FALSE(gaps.empty());
+  std::size_t touching = 0, far = 0;
+  for (const auto& [side, per_frame] : gaps) {
+    const auto& topology = b.hands.at(side).topology;
+    REQUIRE(per_frame.size() == b.frames.size());
+    for (std::size_t t = 0; t < per_frame.size(); ++t) {
+      REQUIRE(per_frame[t].size() == topology.fingertip_regions);
+      const auto& in_contact = contacts.at(side)[t];
+      for (std::size_t r = 0; r < per_frame[t].size(); ++r) {
+        const double gap = per_frame[t][r];
+        const auto& region = topology.contact_regions[r];
+        const bool any = std::any_of(region.begin(), region.end(), [&](std::uint32_t v) {
+          return std::binary_search(in_contact.begin(), in_contact.end(), v);
+        });
+        INFO(side << " frame " << t << " fingertip " << r << ": gap " << gap << " m");
+        CHECK(gap >= 0);
+        if (std::abs(gap - copvk::kContactDistance) > 1e-6) CHECK(any == (gap <= 0.01));
+        touching += gap <= 0.005;
+        far += gap > 0.05;
+      }
+    }
+  }
+  // The generated hand both grasps the object and idles away from it.
+  CHECK(touching > 10);
+  CHECK(far > 10);
+}
+
+TEST_CASE("grasps: fingertip gaps summarised over a segment's frames", "[grasps]") {
+  const std::vector<std::vector<double>> gaps = {{0.5}, {0.0, 0.02}, {}, {0.004, 0.01}, {0.3}};
+  const auto s = copvk::hit::summarise_gaps(gaps, 1, 3, 0.005);
+  CHECK(s.frames == 2);  // frame 2 has no gaps
+  CHECK(s.mean_m == Approx((0.0 + 0.02 + 0.004 + 0.01) / 4));
+  CHECK(s.mean_touching == Approx(1.0));  // 0 and 0.004 over two frames
+  CHECK(copvk::hit::summarise_gaps(gaps, 2, 2, 0.005).frames == 0);
+}
+
+TEST_CASE("grasps: fingertip gaps without ground-truth hands or poses are a clear error",
+          "[grasps]") {
+  copvk::hit::Bundle b;
+  b.directory = "somewhere";
+  CHECK_THAT(copvk::test::error_message([&] { copvk::hit::fingertip_gaps(b); }),
+             Catch::Contains("somewhere: the bundle has no ground-truth hands"));
+  b.ground_truth.emplace();
+  b.ground_truth->hands["left"] = {};
+  CHECK_THAT(copvk::test::error_message([&] { copvk::hit::fingertip_gaps(b); }),
+             Catch::Contains("somewhere: fingertip gaps need ground_truth.T_world_from_object"));
 }

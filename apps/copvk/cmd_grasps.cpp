@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -7,6 +8,7 @@
 #include "commands.h"
 #include "copvk/engine/error.h"
 #include "hit/bundle.h"
+#include "hit/fingertip_gaps.h"
 #include "hit/grasp_timeline.h"
 #include "hit/json_fields.h"
 #include "io/atomic_file.h"
@@ -21,6 +23,25 @@ std::string describe(const hit::Segment& s) {
   if (s.hand) out += "(" + *s.hand + ")";
   out += " " + std::to_string(s.first) + "-" + std::to_string(s.last);
   return out;
+}
+
+// E_pull's premise on the bundle's own hand segments: how near the exact fingertips come.
+void print_fingertip_gaps(const hit::Bundle& b) {
+  constexpr double kTouching = 0.005;
+  const auto gaps = hit::fingertip_gaps(b);
+  bool header = false;
+  for (const hit::Segment& s : b.segments) {
+    if (!s.hand || !gaps.contains(*s.hand)) continue;
+    const hit::GapSummary g =
+        hit::summarise_gaps(gaps.at(*s.hand), s.first_index, s.last_index, kTouching);
+    if (g.frames == 0) continue;
+    if (!header)
+      std::cout << "fingertips at the truth (each fingertip region's vertex nearest the object's "
+                   "surface; 0 inside):\n";
+    header = true;
+    std::printf("  %-22s %.2f cm off on average, %.1f of the regions within %.1f cm\n",
+                describe(s).c_str(), 100 * g.mean_m, g.mean_touching, 100 * kTouching);
+  }
 }
 
 // Rewrites the bundle's hit.json with `segments`, after the bundle with them has validated;
@@ -74,6 +95,7 @@ void add_grasps_command(CLI::App& app) {
     std::cout << "\nbundle's:  ";
     for (const auto& s : b.segments) std::cout << " " << describe(s);
     std::cout << "\n";
+    if (!b.ground_truth->T_world_from_object.empty()) print_fingertip_gaps(b);
     if (*write_bundle) replace_segments(*dir, segments);
     if (json_out->empty()) return;
     io::write_text_file_atomic(

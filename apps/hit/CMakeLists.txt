@@ -7,6 +7,8 @@ add_library(copvk_hit STATIC
   load_bundle.cpp
   published_timelines.cpp
   grasp_timeline.cpp
+  ground_truth_geometry.cpp
+  fingertip_gaps.cpp
   frame_crop.cpp
   object_mesh.cpp)
 add_library(copvk::hit ALIAS copvk_hit)

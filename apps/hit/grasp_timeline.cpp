@@ -1,11 +1,9 @@
 #include "hit/grasp_timeline.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 
 #include "copvk/engine/error.h"
-#include "hit/eigen_pose.h"
-#include "io/triangle_mesh.h"
+#include "hit/ground_truth_geometry.h"
 
 namespace copvk::hit {
 namespace {
@@ -34,31 +32,11 @@ std::map<std::string, std::vector<ContactSet>> ground_truth_contacts(const Bundl
       fail_input(name + ": ground_truth.hands." + side +
                  " has no contacts, and without ground_truth.T_world_from_object they cannot be "
                  "computed");
-    if (!surface) {
-      const io::TriangleMesh mesh = io::load_mesh(gt.object_mesh ? *gt.object_mesh : b.object.mesh);
-      std::vector<double> metres(mesh.vertices.begin(), mesh.vertices.end());
-      for (double& v : metres) v *= b.object.metres_per_unit;
-      surface.emplace(metres, mesh.faces);
-    }
+    if (!surface) surface.emplace(ground_truth_surface(b));
     std::vector<ContactSet>& sets = out[side];
-    const std::size_t per_frame = hand.vertex_count * 3;
     for (std::size_t t = 0; t < b.frames.size(); ++t) {
-      const auto& wo = gt.T_world_from_object[t];
-      const auto& wc = !gt.T_world_from_camera.empty() && gt.T_world_from_camera[t]
-                           ? gt.T_world_from_camera[t]
-                           : b.frames[t].T_world_from_camera;
-      if (!wo || !wc) {
-        sets.emplace_back();
-        continue;
-      }
-      const Eigen::Isometry3d object_from_camera = isometry(*wo).inverse() * isometry(*wc);
-      std::vector<double> in_object(per_frame);
-      for (std::size_t i = 0; i < per_frame; i += 3) {
-        const float* p = &hand.vertices[t * per_frame + i];
-        const Eigen::Vector3d q = object_from_camera * Eigen::Vector3d(p[0], p[1], p[2]);
-        std::copy_n(q.data(), 3, in_object.begin() + std::ptrdiff_t(i));
-      }
-      sets.push_back(contact_set(*surface, in_object));
+      const auto in_object = hand_in_object(b, hand, t);
+      sets.push_back(in_object ? contact_set(*surface, *in_object) : ContactSet{});
     }
   }
   return out;
