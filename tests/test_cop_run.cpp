@@ -208,6 +208,30 @@ TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop
   CHECK(hitbench::segment_choices(b.segments, unmeasured, m.diameter_m).empty());
 }
 
+TEST_CASE("COP weighs the physical terms of unstable segments on their own where asked", "[cop]") {
+  test::TempDir tmp;
+  const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
+  cop::CopSettings settings;
+  settings.iterations = 4;
+  settings.frames = 3;
+  settings.render_size = 48;
+  const auto physical = [&](const cop::CopResult& r, SegmentType type) {
+    double sum = 0;
+    for (std::size_t i = 0; i < b.segments.size(); ++i)
+      if (b.segments[i].type == type)
+        for (const SolvedStart& st : r.segments[i].starts) sum += st.push + st.pull;
+    return sum;
+  };
+  const cop::CopResult same = cop::run_cop(test::context(), b, settings);
+  CHECK(physical(same, SegmentType::Unstable) > 0);
+  settings.lambda_phys_unstable = 0;
+  const cop::CopResult apart = cop::run_cop(test::context(), b, settings);
+  CHECK(physical(apart, SegmentType::Unstable) == 0);
+  CHECK(physical(apart, SegmentType::Stable) > 0);
+  for (const SolvedStart& st : apart.segments[1].starts)
+    CHECK(st.total == Approx(st.mask + st.stable_grasp + st.push + st.pull));
+}
+
 TEST_CASE("HOMan: per-frame poses in every segment, smoothness instead of E_SG, no propagation",
           "[cop]") {
   test::TempDir tmp;

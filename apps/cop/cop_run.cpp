@@ -56,9 +56,11 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
   GeometryTerms& g = s.weights.geometry;
   g.stable_grasp = hand && c.method != Method::Dynamic && c.method != Method::Homan &&
                    (type == hit::SegmentType::Stable || c.unstable_sg);
-  g.push = g.pull = hand;
   g.stable_grasp_weight = c.lambda_sg;
-  g.physical_weight = c.lambda_phys;
+  g.physical_weight = type == hit::SegmentType::Unstable && c.lambda_phys_unstable
+                          ? *c.lambda_phys_unstable
+                          : c.lambda_phys;
+  g.push = g.pull = hand && g.physical_weight > 0;
   return s;
 }
 

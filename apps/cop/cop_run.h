@@ -43,6 +43,11 @@ struct CopSettings {
   double learning_rate = 1e-2;
   std::size_t frames = 30;  // sampled per segment
   float lambda_sg = 1, lambda_phys = 1;
+  // E_push and E_pull's weight in unstable segments (unset: lambda_phys). E_pull draws all five
+  // fingertips onto the object, which an unstable contact does not hold: at the truth of the
+  // generated timelines they are 1.7 cm off the surface there on average, 0.4 cm in stable
+  // grasps (`copvk grasps`, docs/benchmarks.md).
+  std::optional<float> lambda_phys_unstable;
   Select select = Select::Iou;
   Order order = Order::Circle;
   bool unstable_sg = false;  // E_SG in unstable segments too (the released code's behaviour)

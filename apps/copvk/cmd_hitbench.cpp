@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -145,21 +146,27 @@ void add_hitbench_command(CLI::App& app) {
 
     const auto& c = a->solver.settings;
     const int coarse_size = cop::coarse_render_size(c);
-    char line[640];
-    std::snprintf(line, sizeof line,
-                  "%zu timelines from seed %llu, noise %s, %d frames each; objects: %s; "
-                  "timeline shapes: %s; priors: %s. Per segment: %zu frames, %d steps, R = %d "
-                  "(the first %.0f %% of the steps at R = %d on %.0f %% of the object's faces), "
-                  "%zu initialisations kept after %.0f %% of the steps; best start by %s, "
-                  "segments visited in %s order. Device: %s.",
-                  hits.size(), static_cast<unsigned long long>(set.seed), a->noise.c_str(),
-                  set.frames, set.objects ? set.objects->string().c_str() : "generated",
-                  set.timelines ? set.timelines->string().c_str() : "the generator's default",
-                  priors_file.empty() ? "SO(3) spread" : priors_file.c_str(), c.frames,
-                  c.iterations, c.render_size, coarse_size > 0 ? 100 * c.coarse_fraction : 0.0,
-                  coarse_size, 100 * c.coarse_mesh_fraction, c.keep, 100 * c.prune_fraction,
-                  a->solver.select.c_str(), a->solver.order.c_str(),
-                  context.device_info().name.c_str());
+    // Paths may be long: a stream, not a fixed buffer, so that nothing is cut off.
+    std::ostringstream line;
+    const auto percent = [](double fraction) {
+      return static_cast<long>(std::lround(100 * fraction));
+    };
+    line << hits.size() << " timelines from seed " << set.seed << ", noise " << a->noise << ", "
+         << set.frames
+         << " frames each; objects: " << (set.objects ? set.objects->string() : "generated")
+         << "; timeline shapes: "
+         << (set.timelines ? set.timelines->string() : "the generator's default")
+         << "; priors: " << (priors_file.empty() ? "SO(3) spread" : priors_file)
+         << ". Per segment: " << c.frames << " frames, " << c.iterations
+         << " steps, R = " << c.render_size << " (the first "
+         << (coarse_size > 0 ? percent(c.coarse_fraction) : 0)
+         << " % of the steps at R = " << coarse_size << " on " << percent(c.coarse_mesh_fraction)
+         << " % of the object's faces), " << c.keep << " initialisations kept after "
+         << percent(c.prune_fraction) << " % of the steps; weights lambda_SG " << c.lambda_sg
+         << ", lambda_phys " << c.lambda_phys << " (in unstable segments "
+         << c.lambda_phys_unstable.value_or(c.lambda_phys) << "); best start by "
+         << a->solver.select << ", segments visited in " << a->solver.order
+         << " order. Device: " << context.device_info().name << ".";
     nlohmann::json settings = a->solver.to_json();
     settings.update({{"hits", hits.size()},
                      {"seed", set.seed},
@@ -170,7 +177,7 @@ void add_hitbench_command(CLI::App& app) {
                      {"timelines", set.timelines ? set.timelines->string() : ""},
                      {"priors", priors_file},
                      {"device", context.device_info().name}});
-    const std::string markdown = hitbench::bench_markdown(hits, results, line);
+    const std::string markdown = hitbench::bench_markdown(hits, results, line.str());
     io::write_text_file_atomic(out / "hitbench.json",
                                hitbench::bench_json(hits, results, settings).dump(1) + "\n");
     io::write_text_file_atomic(out / "hitbench.md", markdown);

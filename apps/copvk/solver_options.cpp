@@ -39,6 +39,7 @@ nlohmann::json SolverOptions::to_json() const {
           {"frames", s.frames},
           {"lambda_sg", s.lambda_sg},
           {"lambda_phys", s.lambda_phys},
+          {"lambda_phys_unstable", s.lambda_phys_unstable.value_or(s.lambda_phys)},
           {"lambda_smooth", s.lambda_smooth},
           {"select", select},
           {"order", order},
@@ -63,6 +64,9 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
   cmd.add_option("--lambda-sg", s.lambda_sg, "Weight on E_SG (SPEC.md's is 1)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-phys", s.lambda_phys, "Weight on E_push and E_pull (times 0.1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--lambda-phys-unstable", s.lambda_phys_unstable,
+                 "Weight on E_push and E_pull in unstable segments (default: --lambda-phys)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-smooth", s.lambda_smooth,
                  "HOMan's weight on the object's temporal smoothness (per m^2)")

@@ -98,6 +98,8 @@ run 0 "ok: synth_mug_seed4: 30 frames" validate "$dir/regrasp"
 "$copvk" grasps "$dir/regrasp" >"$dir/out" 2>&1
 found=$(grep "^found" "$dir/out" | sed 's/^found (tau 0.5)://')
 grep -q "^bundle's: *$found\$" "$dir/out" || fail "the written timeline is not the one found: $(cat "$dir/out")"
+grep -Eq "^  stable\((left|right)\) [0-9]+-[0-9]+ +[0-9.]+ cm off on average, [0-5]\.[0-9] of the regions within 0\.5 cm" "$dir/out" ||
+  fail "grasps printed no fingertip gaps for the stable grasp: $(cat "$dir/out")"
 # eval: a run directory without DONE is an interrupted run; a poses file must be JSON of the
 # bundle's frames (tests/test_eval.cpp measures the metrics themselves).
 mkdir -p "$dir/run"
@@ -134,6 +136,17 @@ done
 [ -e "$dir/cop/DONE" ] || fail "run did not write DONE"
 [ "$(ls "$dir/cop/overlays" | wc -l)" -eq 30 ] || fail "expected 30 overlays, got $(ls "$dir/cop/overlays" | wc -l)"
 run 0 "summary (segments)" eval "$dir/cop" "$dir/synth"
+run 0 "wrote $dir/cop6: poses.json" run "$dir/synth" -o "$dir/cop6" --iters 2 --frames 2 --render-size 48 --lambda-phys-unstable 0 --progress none
+"$python" - "$dir/cop6" <<'PY' || fail "--lambda-phys-unstable 0 left physical terms in an unstable segment"
+import json, sys, pathlib
+out = pathlib.Path(sys.argv[1])
+settings = json.load(open(out / "run.json"))["settings"]
+assert settings["lambda_phys_unstable"] == 0 and settings["lambda_phys"] == 1, settings
+segs = json.load(open(out / "segments.json"))["segments"]
+unstable = [i for s in segs if s["type"] == "unstable" for i in s["initialisations"]]
+assert unstable and all(i["energies"]["push"] == 0 and i["energies"]["pull"] == 0 for i in unstable)
+PY
+run 2 "--lambda-phys-unstable" run "$dir/synth" -o "$dir/cop7" --lambda-phys-unstable -1
 run 2 "--method \"best\": expected cop, cop-noprop, dynamic, rigid" run "$dir/synth" -o "$dir/cop2" --method best
 run 2 "$dir/none: does not exist" run "$dir/none" -o "$dir/cop3"
 [ ! -e "$dir/cop3" ] || fail "a refused run created its output directory"
@@ -171,6 +184,7 @@ for m, v in bench["methods"].items():
         assert c["best_add10_percent"] >= c["chosen_add10_percent"], (m, t, c)
 md = (out / "hitbench.md").read_text()
 for needle in ("Table 2", "Table 4", "Table 5", "Wall time per segment", "| homan |",
+               "lambda_phys 1 (in unstable segments 1)",
                "The choice against the optimisation"):
     assert needle in md, needle
 PY
