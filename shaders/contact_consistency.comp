@@ -134,12 +134,15 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
 void main() {
   uint k = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
   uint v = gl_GlobalInvocationID.x;
+  // Lanes past the last vertex return: a subgroup with none left then skips the contact loop
+  // (V = 712 leaves 7 of 96 subgroups per init idle).
+  if (v >= V) return;
   vec3 o[SORT_N], grad[SORT_N];
   total_weight = 0.0;
 #define LOAD_FRAME(s)                                                                 \
   {                                                                                   \
     uint kt = k * T + min(s, T - 1u);                                                 \
-    o[s] = texelFetch(posed_texels, int(kt * V + min(v, V - 1u))).xyz;                \
+    o[s] = texelFetch(posed_texels, int(kt * V + v)).xyz;                             \
     lambda[s] = s < T ? texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y : 0.0;  \
     total_weight += lambda[s];                                                        \
     grad[s] = vec3(0.0);                                                              \
@@ -161,9 +164,9 @@ void main() {
     energy += pair_energy(h, o, grad);
   }
 #define STORE(s) \
-  if (s < T && v < V) grad_out[(k * T + s) * V + v] = vec4((2.0 * gp.sg_scale) * grad[s], 0.0);
+  if (s < T) grad_out[(k * T + s) * V + v] = vec4((2.0 * gp.sg_scale) * grad[s], 0.0);
   FOR_EACH_SORT_SLOT(STORE)
-  float total = subgroupAdd(v < V ? gp.sg_scale * energy : 0.0);
+  float total = subgroupAdd(gp.sg_scale * energy);
   uint index = (k * gl_NumWorkGroups.x + gl_WorkGroupID.x) * MAX_SUBGROUPS + gl_SubgroupID;
   if (subgroupElect()) partials[index] = total;
 }

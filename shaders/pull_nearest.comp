@@ -22,8 +22,9 @@ layout(std430, binding = 7) writeonly buffer Nearest { vec4 nearest_out[]; };
 void main() {
   uint j = gl_GlobalInvocationID.x, kt = gl_GlobalInvocationID.y;
   uint F = gp.n_fingertip_contacts, V = gp.n_vertices;
+  if (j >= F) return;
   uint t = kt % gp.n_frames;
-  vec3 h = texelFetch(contact_texels, int(t * gp.n_contacts + min(j, F - 1u))).xyz;
+  vec3 h = texelFetch(contact_texels, int(t * gp.n_contacts + j)).xyz;
   int pose = int(POSE_TEXELS * kt);
   vec4 row0 = texelFetch(pose_texels, pose), row1 = texelFetch(pose_texels, pose + 1);
   vec4 row2 = texelFetch(pose_texels, pose + 2);
@@ -63,7 +64,6 @@ void main() {
     GAP(k)
     if (k != first && gap * gap * 0.9999 <= nearest) VISIT(k)
   }
-  if (j >= F) return;
   vec3 arm = h - texelFetch(posed_texels, int(kt * V + nv)).xyz;
   vec3 n0 = texelFetch(object_normal_texels, int(nv)).xyz;
   vec3 n = vec3(dot(row0.xyz, n0), dot(row1.xyz, n0), dot(row2.xyz, n0));
