@@ -147,6 +147,7 @@ unstable = [i for s in segs if s["type"] == "unstable" for i in s["initialisatio
 assert unstable and all(i["energies"]["push"] == 0 and i["energies"]["pull"] == 0 for i in unstable)
 PY
 run 2 "--lambda-phys-unstable" run "$dir/synth" -o "$dir/cop7" --lambda-phys-unstable -1
+[ ! -e "$dir/cop7" ] || fail "a run refused for --lambda-phys-unstable created its output directory"
 run 2 "--method \"best\": expected cop, cop-noprop, dynamic, rigid" run "$dir/synth" -o "$dir/cop2" --method best
 run 2 "$dir/none: does not exist" run "$dir/none" -o "$dir/cop3"
 [ ! -e "$dir/cop3" ] || fail "a refused run created its output directory"
