@@ -21,10 +21,11 @@ std::map<std::string, std::vector<std::vector<double>>> fingertip_gaps(const Bun
     const auto track = b.hands.find(side);
     if (track == b.hands.end()) continue;
     const HandTopology& topology = track->second.topology;
-    if (largest_index(topology) >= static_cast<long long>(hand.vertex_count))
-      fail_input(name + ": hands." + side + ".topology names vertex " +
-                 std::to_string(largest_index(topology)) + ", but ground_truth.hands." + side +
-                 " has " + std::to_string(hand.vertex_count) + " vertices");
+    const long long largest = largest_index(topology);
+    if (largest >= static_cast<long long>(hand.vertex_count))
+      fail_input(name + ": hands." + side + ".topology names vertex " + std::to_string(largest) +
+                 ", but ground_truth.hands." + side + " has " + std::to_string(hand.vertex_count) +
+                 " vertices");
     const std::size_t tips =
         std::min<std::size_t>(topology.fingertip_regions, topology.contact_regions.size());
     auto& per_frame = out[side];
