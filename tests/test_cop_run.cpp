@@ -130,25 +130,61 @@ TEST_CASE("COP's static translation: where the mask rays meet, else 0.5 m along 
 
 TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
   test::TempDir tmp;
-  const hit::Bundle b = generated(tmp, "static:8,stable:10", 3);
-  REQUIRE(b.segments.size() >= 2);  // static, the pick-up inserted, the grasp
+  const hit::Bundle b = generated(tmp, "static:8,unstable:16,stable:10", 3);
+  REQUIRE(b.segments.size() == 3);  // static, the pick-up, the grasp
   REQUIRE(b.segments[1].type == SegmentType::Unstable);
   const auto from_in = cop::segment_input(b, b.segments[0], 6, 64);
-  const auto to_in = cop::segment_input(b, b.segments[1], 6, 64);
+  const auto to_in = cop::segment_input(b, b.segments[1], 30, 64);
   // The true poses in the static segment's frame (world), as if solved perfectly.
   std::vector<Eigen::Isometry3d> poses;
   for (std::size_t t = 0; t < from_in.frames.size(); ++t)
     poses.push_back(from_in.camera_from_frame[t].inverse() * truth_in_camera(b, from_in.frames[t]));
   const SegmentStart s = cop::propagated_start(b, 0, from_in, poses, 1.3, 1, to_in);
   CHECK(s.scale == 1.3);
-  CHECK(s.source == "propagated from segment 0 (static)");
+  CHECK(s.source == "propagated from segment 0 (static), at rest");
   // The pick-up's first sampled frame, while the object still rests where the static segment
   // left it: the propagated pose is the true T_hand_from_object there.
   const std::size_t f = from_in.frames.back(), g = to_in.frames.front();
-  REQUIRE(hit::isometry(*b.ground_truth->T_world_from_object[f])
-              .isApprox(hit::isometry(*b.ground_truth->T_world_from_object[g]), 1e-9));
+  const auto world_from_object = [&](std::size_t i) {
+    return hit::isometry(*b.ground_truth->T_world_from_object[i]);
+  };
+  REQUIRE(world_from_object(f).isApprox(world_from_object(g), 1e-9));
   const Eigen::Isometry3d expected = to_in.camera_from_frame[0].inverse() * truth_in_camera(b, g);
   CHECK(s.T_frame_from_object.isApprox(expected, 1e-6));
+  // Every frame of the pick-up starts with the object where the static segment has it: the
+  // truth until the lift, while the hand moves about it.
+  REQUIRE(s.per_frame.size() == to_in.frames.size());
+  std::size_t resting = 0, hand_moved = 0;
+  for (std::size_t t = 0; t < to_in.frames.size(); ++t) {
+    const std::size_t h = to_in.frames[t];
+    const Eigen::Isometry3d in_world = hit::isometry(*b.frames[h].T_world_from_camera) *
+                                       to_in.camera_from_frame[t] * s.per_frame[t];
+    CHECK(in_world.isApprox(world_from_object(f), 1e-6));
+    if (!world_from_object(h).isApprox(world_from_object(f), 1e-9)) continue;
+    ++resting;
+    CHECK(s.per_frame[t].isApprox(to_in.camera_from_frame[t].inverse() * truth_in_camera(b, h),
+                                  1e-6));
+    const double apart =
+        (s.per_frame[t].translation() - s.T_frame_from_object.translation()).norm();
+    if (apart > 1e-4) ++hand_moved;  // where keeping T_hand_from_object would be wrong
+  }
+  INFO(resting << " of " << to_in.frames.size() << " pick-up frames resting, " << hand_moved
+               << " with the hand moved");
+  CHECK(resting >= 2);
+  CHECK(hand_moved >= 1);
+
+  // From the grasp back into the pick-up the object moves with the hand: one pose for all.
+  const auto grasp_in = cop::segment_input(b, b.segments[2], 6, 64);
+  std::vector<Eigen::Isometry3d> grasp_poses;
+  for (std::size_t t = 0; t < grasp_in.frames.size(); ++t)
+    grasp_poses.push_back(grasp_in.camera_from_frame[t].inverse() *
+                          truth_in_camera(b, grasp_in.frames[t]));
+  const SegmentStart back = cop::propagated_start(b, 2, grasp_in, grasp_poses, 1, 1, to_in);
+  CHECK(back.source == "propagated from segment 2 (stable)");
+  CHECK(back.per_frame.empty());
+  const std::size_t last = to_in.frames.size() - 1;
+  CHECK(back.T_frame_from_object.isApprox(
+      to_in.camera_from_frame[last].inverse() * truth_in_camera(b, to_in.frames[last]), 1e-6));
 }
 
 TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop]") {

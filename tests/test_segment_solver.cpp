@@ -105,6 +105,15 @@ TEST_CASE("pose parameters: gradients match central differences, both layouts", 
   CHECK(held.valid());
   held.values()[0] = std::numeric_limits<double>::quiet_NaN();
   CHECK_FALSE(held.valid());
+
+  // A start per frame: each frame begins at its own pose.
+  const std::vector<Eigen::Isometry3d> starts = {pose_of({0.1, 0, 0}, {0, 0, 0.4}),
+                                                 pose_of({0, 0.7, 0}, {0.1, 0, 0.5}),
+                                                 pose_of({0, 0, -2.0}, {0, 0.2, 0.6})};
+  const PoseParameters own(T, starts, 1.2, false);
+  CHECK(own.layout() == PoseLayout::PerFrame);
+  for (std::uint32_t t = 0; t < T; ++t) CHECK(own.pose(t).isApprox(starts[t], 1e-12));
+  CHECK_THROWS_AS(PoseParameters(T, std::span(starts).first(2), 1.2, false), Error);
 }
 
 TEST_CASE("segment solver: a static object is found from its masks, starts batched", "[solver]") {
@@ -177,4 +186,16 @@ TEST_CASE("segment solver: a static object is found from its masks, starts batch
   const auto alone = solve_segment(energies, std::vector{near}, settings);
   CHECK(alone[0].poses[0].isApprox(together[0].poses[0], 1e-5));
   CHECK(alone[0].total == Approx(together[0].total).epsilon(1e-5));
+
+  // A start with a pose per frame begins each frame there; a shared layout refuses it.
+  SegmentStart own = near;
+  own.per_frame = {far.T_frame_from_object, near.T_frame_from_object, far.T_frame_from_object,
+                   near.T_frame_from_object};
+  CHECK_THROWS_AS(solve_segment(energies, std::vector{own}, settings), Error);
+  SolverSettings per_frame = settings;
+  per_frame.layout = PoseLayout::PerFrame;
+  per_frame.iterations = 0;
+  const auto started = solve_segment(energies, std::vector{own}, per_frame);
+  REQUIRE(started[0].poses.size() == 4);
+  for (std::size_t t = 0; t < 4; ++t) CHECK(started[0].poses[t].isApprox(own.per_frame[t], 1e-6));
 }

@@ -1,6 +1,7 @@
 #include "cop/initialisations.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -108,7 +109,10 @@ std::vector<SegmentStart> stable_starts(const GraspPriors* priors, const std::st
 }
 
 std::vector<SegmentStart> unstable_starts(double scale) {
-  return {SegmentStart{Eigen::Isometry3d::Identity(), scale, "identity"}};
+  SegmentStart s;
+  s.scale = scale;
+  s.source = "identity";
+  return {s};
 }
 
 SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const SegmentInput& from_in,
@@ -121,15 +125,29 @@ SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const Segm
   const std::size_t f = from_in.frames[t_from];
   const std::size_t t_to = nearest(to_in.frames, f);
   const std::size_t g = to_in.frames[t_to];
-  Eigen::Isometry3d camera_from_object = from_in.camera_from_frame[t_from] * poses[t_from];
-  if (f != g && b.frames[f].T_world_from_camera && b.frames[g].T_world_from_camera)
-    camera_from_object =
-        world_from_camera(b, g).inverse() * world_from_camera(b, f) * camera_from_object;
+  const Eigen::Isometry3d camera_from_object = from_in.camera_from_frame[t_from] * poses[t_from];
+  // T_camera_from_object at the other segment's frame h, the object not having moved.
+  const auto at_frame = [&](std::size_t h) {
+    if (h == f || !b.frames[f].T_world_from_camera || !b.frames[h].T_world_from_camera)
+      return camera_from_object;
+    return Eigen::Isometry3d(world_from_camera(b, h).inverse() * world_from_camera(b, f) *
+                             camera_from_object);
+  };
   SegmentStart s;
-  s.T_frame_from_object = to_in.camera_from_frame[t_to].inverse() * camera_from_object;
+  s.T_frame_from_object = to_in.camera_from_frame[t_to].inverse() * at_frame(g);
+  // Next to a resting object the hand reaches, grips and lets go while the object stays put
+  // until it is lifted: it starts where the static segment has it in every frame, not moving
+  // with the hand as it would if the transition frame's T_hand_from_object were kept.
+  const bool rests = fs.type == hit::SegmentType::Static &&
+                     b.segments[to].type == hit::SegmentType::Unstable &&
+                     std::all_of(to_in.frames.begin(), to_in.frames.end(),
+                                 [&](std::size_t h) { return b.frames[h].T_world_from_camera; });
+  if (rests)
+    for (std::size_t t = 0; t < to_in.frames.size(); ++t)
+      s.per_frame.push_back(to_in.camera_from_frame[t].inverse() * at_frame(to_in.frames[t]));
   s.scale = scale;
   s.source = "propagated from segment " + std::to_string(from) + " (" +
-             hit::segment_type_name(fs.type) + ")";
+             hit::segment_type_name(fs.type) + ")" + (rests ? ", at rest" : "");
   return s;
 }
 

@@ -20,11 +20,23 @@ PoseParameters::PoseParameters(PoseLayout layout, std::uint32_t frames,
   if (!(std::isfinite(scale) && scale > 0))
     fail_input("pose parameters: the scale must be positive and finite");
   values_.resize(kPerPose * poses() + (optimise_scale ? 1 : 0));
-  for (std::uint32_t p = 0; p < poses(); ++p) {
-    values_.segment<6>(kPerPose * p) = rotation_to_6d(initial.linear());
-    values_.segment<3>(kPerPose * p + 6) = initial.translation();
-  }
+  for (std::uint32_t p = 0; p < poses(); ++p) set_pose(p, initial);
   if (optimise_scale) values_[values_.size() - 1] = scale;
+}
+
+PoseParameters::PoseParameters(std::uint32_t frames, std::span<const Eigen::Isometry3d> initial,
+                               double scale, bool optimise_scale)
+    : PoseParameters(PoseLayout::PerFrame, frames, Eigen::Isometry3d::Identity(), scale,
+                     optimise_scale) {
+  if (initial.size() != frames)
+    fail_input("pose parameters: " + std::to_string(initial.size()) +
+               " initial poses; expected one per frame, " + std::to_string(frames));
+  for (std::uint32_t t = 0; t < frames; ++t) set_pose(t, initial[t]);
+}
+
+void PoseParameters::set_pose(std::uint32_t p, const Eigen::Isometry3d& T) {
+  values_.segment<6>(kPerPose * p) = rotation_to_6d(T.linear());
+  values_.segment<3>(kPerPose * p + 6) = T.translation();
 }
 
 Eigen::Isometry3d PoseParameters::pose(std::uint32_t frame) const {

@@ -50,8 +50,14 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
   std::vector<Running> runs;
   std::uint32_t T = 0;
   for (const SegmentStart& s : starts) {
-    PoseParameters p(settings.layout, energies.frames(), s.T_frame_from_object, s.scale,
-                     settings.optimise_scale);
+    if (!s.per_frame.empty() && settings.layout != PoseLayout::PerFrame)
+      fail_input("segment solver: start '" + s.source +
+                 "' has a pose per frame, but the segment shares one pose");
+    const PoseParameters p =
+        s.per_frame.empty()
+            ? PoseParameters(settings.layout, energies.frames(), s.T_frame_from_object, s.scale,
+                             settings.optimise_scale)
+            : PoseParameters(energies.frames(), s.per_frame, s.scale, settings.optimise_scale);
     T = p.frames();
     runs.push_back({p, Adam(std::size_t(p.values().size()), settings.adam), p.values()});
   }

@@ -20,6 +20,9 @@ class PoseParameters {
   // Every frame starts from `initial` (T_frame_from_object) and `scale`.
   PoseParameters(PoseLayout layout, std::uint32_t frames, const Eigen::Isometry3d& initial,
                  double scale, bool optimise_scale);
+  // Frame t starts from initial[t] (PerFrame layout; one pose per frame).
+  PoseParameters(std::uint32_t frames, std::span<const Eigen::Isometry3d> initial, double scale,
+                 bool optimise_scale);
 
   PoseLayout layout() const { return layout_; }
   std::uint32_t frames() const { return frames_; }
@@ -41,6 +44,7 @@ class PoseParameters {
 
  private:
   std::uint32_t poses() const { return layout_ == PoseLayout::Shared ? 1 : frames_; }
+  void set_pose(std::uint32_t p, const Eigen::Isometry3d& T);
 
   PoseLayout layout_;
   std::uint32_t frames_;

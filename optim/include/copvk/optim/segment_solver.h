@@ -21,6 +21,8 @@ struct SegmentStart {
   Eigen::Isometry3d T_frame_from_object = Eigen::Isometry3d::Identity();
   double scale = 1;
   std::string source;  // "yaw 3", "prior 2", "propagated from segment 1", ...
+  // Where not empty, frame t's own start instead (one per frame; per-frame layouts only).
+  std::vector<Eigen::Isometry3d> per_frame;
 };
 
 struct SolverSettings {
