@@ -172,6 +172,11 @@ TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
                << " with the hand moved");
   CHECK(resting >= 2);
   CHECK(hand_moved >= 1);
+  // The released code's way: every frame from the transition frame's T_hand_from_object.
+  const SegmentStart with_hand = cop::propagated_start(b, 0, from_in, poses, 1.3, 1, to_in, false);
+  CHECK(with_hand.source == "propagated from segment 0 (static)");
+  CHECK(with_hand.per_frame.empty());
+  CHECK(with_hand.T_frame_from_object.isApprox(s.T_frame_from_object, 1e-12));
 
   // From the grasp back into the pick-up the object moves with the hand: one pose for all.
   const auto grasp_in = cop::segment_input(b, b.segments[2], 6, 64);

@@ -204,8 +204,8 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
     if (previous && propagates(c.method)) {
       const SolvedSegment& from = result.segments[*previous];
       const SolvedStart& best = from.starts[from.chosen];
-      starts.push_back(
-          propagated_start(b, *previous, from.input, best.poses, best.scale, si, solved.input));
+      starts.push_back(propagated_start(b, *previous, from.input, best.poses, best.scale, si,
+                                        solved.input, c.into_unstable == IntoUnstable::AtRest));
     }
     const auto begin = std::chrono::steady_clock::now();
     energies.set_segment(solved.input.energies);

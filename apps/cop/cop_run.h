@@ -36,6 +36,10 @@ std::string method_names();
 enum class Select { Iou, Mask };  // the best initialisation: highest mean IoU, lowest E_mask
 enum class Order { Circle, Forward };
 enum class ScaleMode { Auto, Optimise, Fixed };
+// How a static segment's pose starts the unstable segment next to it: the object at rest in
+// the world in every frame, or moving with the hand from the transition frame (the released
+// code: every frame starts from that frame's T_hand_from_object).
+enum class IntoUnstable { AtRest, WithHand };
 
 struct CopSettings {
   Method method = Method::Cop;
@@ -50,6 +54,7 @@ struct CopSettings {
   std::optional<float> lambda_phys_unstable;
   Select select = Select::Iou;
   Order order = Order::Circle;
+  IntoUnstable into_unstable = IntoUnstable::AtRest;
   bool unstable_sg = false;  // E_SG in unstable segments too (the released code's behaviour)
   int render_size = 256;
   // The soft silhouette's blur in px^2 at R = 256, scaled by (R / 256)^2 so that it is the

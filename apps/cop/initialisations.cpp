@@ -117,7 +117,7 @@ std::vector<SegmentStart> unstable_starts(double scale) {
 
 SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const SegmentInput& from_in,
                               const std::vector<Eigen::Isometry3d>& poses, double scale,
-                              std::size_t to, const SegmentInput& to_in) {
+                              std::size_t to, const SegmentInput& to_in, bool at_rest) {
   const hit::Segment& fs = b.segments[from];
   // The solved frame nearest the other segment, and the other segment's frame nearest that.
   const std::size_t edge = to > from ? fs.last_index : fs.first_index;
@@ -138,7 +138,7 @@ SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const Segm
   // Next to a resting object the hand reaches, grips and lets go while the object stays put
   // until it is lifted: it starts where the static segment has it in every frame, not moving
   // with the hand as it would if the transition frame's T_hand_from_object were kept.
-  const bool rests = fs.type == hit::SegmentType::Static &&
+  const bool rests = at_rest && fs.type == hit::SegmentType::Static &&
                      b.segments[to].type == hit::SegmentType::Unstable &&
                      std::all_of(to_in.frames.begin(), to_in.frames.end(),
                                  [&](std::size_t h) { return b.frames[h].T_world_from_camera; });

@@ -38,13 +38,13 @@ std::vector<SegmentStart> unstable_starts(double scale);
 
 // A solved segment's pose at the frame nearest `to`, as T_to_frame_from_object of `to` at its
 // valid frame nearest to that one (through the world frame where both frames have camera
-// poses, else assuming the two frames' cameras coincide). From a static segment into an
-// unstable one whose frames all have camera poses, every frame of `to` gets its own start: the
-// object where the static segment left it in the world. `poses`: the solved segment's T
-// T_frame_from_object at `from_input.frames`.
+// poses, else assuming the two frames' cameras coincide). With `at_rest`, from a static
+// segment into an unstable one whose frames all have camera poses, every frame of `to` gets its
+// own start: the object where the static segment left it in the world. `poses`: the solved
+// segment's T T_frame_from_object at `from_input.frames`.
 SegmentStart propagated_start(const hit::Bundle& bundle, std::size_t from,
                               const SegmentInput& from_input,
                               const std::vector<Eigen::Isometry3d>& poses, double scale,
-                              std::size_t to, const SegmentInput& to_input);
+                              std::size_t to, const SegmentInput& to_input, bool at_rest = true);
 
 }  // namespace copvk::cop

@@ -166,7 +166,9 @@ void add_hitbench_command(CLI::App& app) {
          << ", lambda_phys " << c.lambda_phys << " (in unstable segments "
          << c.lambda_phys_unstable.value_or(c.lambda_phys) << "); best start by "
          << a->solver.select << ", segments visited in " << a->solver.order
-         << " order. Device: " << context.device_info().name << ".";
+         << " order, static poses into unstable segments "
+         << (a->solver.into_unstable == "hand" ? "moving with the hand" : "at rest")
+         << ". Device: " << context.device_info().name << ".";
     nlohmann::json settings = a->solver.to_json();
     settings.update({{"hits", hits.size()},
                      {"seed", set.seed},

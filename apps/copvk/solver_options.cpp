@@ -25,6 +25,9 @@ cop::CopSettings SolverOptions::parsed() const {
                                        {{"iou", cop::Select::Iou}, {"mask", cop::Select::Mask}});
   s.order = parse_choice<cop::Order>(
       "--order", order, {{"circle", cop::Order::Circle}, {"forward", cop::Order::Forward}});
+  s.into_unstable = parse_choice<cop::IntoUnstable>(
+      "--into-unstable", into_unstable,
+      {{"rest", cop::IntoUnstable::AtRest}, {"hand", cop::IntoUnstable::WithHand}});
   s.scale = parse_choice<cop::ScaleMode>("--scale", scale,
                                          {{"auto", cop::ScaleMode::Auto},
                                           {"optimise", cop::ScaleMode::Optimise},
@@ -43,6 +46,7 @@ nlohmann::json SolverOptions::to_json() const {
           {"lambda_smooth", s.lambda_smooth},
           {"select", select},
           {"order", order},
+          {"into_unstable", into_unstable},
           {"unstable_sg", s.unstable_sg},
           {"scale", scale},
           {"render_size", s.render_size},
@@ -73,6 +77,9 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--select", o.select, "Best initialisation by mean IoU (iou) or E_mask (mask)");
   cmd.add_option("--order", o.order, "Segment visiting order: circle or forward");
+  cmd.add_option("--into-unstable", o.into_unstable,
+                 "Static pose into the next unstable segment: the object at rest (rest) or "
+                 "moving with the hand (hand; the released code)");
   cmd.add_flag("--unstable-sg", s.unstable_sg, "E_SG in unstable segments too");
   cmd.add_option("--scale", o.scale, "Object scale: auto, optimise or fixed");
   cmd.add_option("--render-size", s.render_size, "Crop render size R")->check(CLI::Range(16, 1024));

@@ -10,7 +10,7 @@ namespace copvk::cli {
 
 struct SolverOptions {
   cop::CopSettings settings;
-  std::string select = "iou", order = "circle", scale = "auto";
+  std::string select = "iou", order = "circle", scale = "auto", into_unstable = "rest";
 
   // `settings` with the named choices parsed (a clear error names the option and the choices).
   cop::CopSettings parsed() const;

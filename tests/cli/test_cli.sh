@@ -145,7 +145,20 @@ assert settings["lambda_phys_unstable"] == 0 and settings["lambda_phys"] == 1, s
 segs = json.load(open(out / "segments.json"))["segments"]
 unstable = [i for s in segs if s["type"] == "unstable" for i in s["initialisations"]]
 assert unstable and all(i["energies"]["push"] == 0 and i["energies"]["pull"] == 0 for i in unstable)
+assert settings["into_unstable"] == "rest", settings
+assert any(i["source"].endswith("(static), at rest") for i in unstable), unstable
 PY
+run 0 "wrote $dir/cop8: poses.json" run "$dir/synth" -o "$dir/cop8" --iters 2 --frames 2 --render-size 48 --into-unstable hand --progress none
+"$python" - "$dir/cop8" <<'PY' || fail "--into-unstable hand still started an unstable segment at rest"
+import json, sys, pathlib
+out = pathlib.Path(sys.argv[1])
+assert json.load(open(out / "run.json"))["settings"]["into_unstable"] == "hand"
+segs = json.load(open(out / "segments.json"))["segments"]
+sources = [i["source"] for s in segs if s["type"] == "unstable" for i in s["initialisations"]]
+assert any(s.endswith("(static)") for s in sources) and not any("at rest" in s for s in sources), sources
+PY
+run 2 '--into-unstable "still": expected hand, rest' run "$dir/synth" -o "$dir/cop9" --into-unstable still
+[ ! -e "$dir/cop9" ] || fail "a run refused for --into-unstable created its output directory"
 run 2 "--lambda-phys-unstable" run "$dir/synth" -o "$dir/cop7" --lambda-phys-unstable -1
 [ ! -e "$dir/cop7" ] || fail "a run refused for --lambda-phys-unstable created its output directory"
 run 2 "--method \"best\": expected cop, cop-noprop, dynamic, rigid" run "$dir/synth" -o "$dir/cop2" --method best
@@ -185,7 +198,7 @@ for m, v in bench["methods"].items():
         assert c["best_add10_percent"] >= c["chosen_add10_percent"], (m, t, c)
 md = (out / "hitbench.md").read_text()
 for needle in ("Table 2", "Table 4", "Table 5", "Wall time per segment", "| homan |",
-               "lambda_phys 1 (in unstable segments 1)",
+               "lambda_phys 1 (in unstable segments 1)", "static poses into unstable segments at rest",
                "The choice against the optimisation"):
     assert needle in md, needle
 PY
