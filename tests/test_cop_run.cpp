@@ -192,6 +192,28 @@ TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
       to_in.camera_from_frame[last].inverse() * truth_in_camera(b, to_in.frames[last]), 1e-6));
 }
 
+TEST_CASE("COP chooses among the starts that ran to the end", "[cop]") {
+  cop::SolvedSegment s;
+  s.starts.resize(3);
+  s.starts[0].iou = 0.95;  // dropped early, at a half-optimised pose
+  s.starts[0].mask = 0.1;
+  s.starts[0].dropped = true;
+  s.starts[1].iou = 0.90;
+  s.starts[1].mask = 0.3;
+  s.starts[2].iou = 0.99;
+  s.starts[2].mask = 0.05;
+  s.starts[2].diverged = true;
+  std::string reason;
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 1);
+  CHECK(reason == "highest mean IoU (0.900)");
+  CHECK(cop::choose_start(s, cop::Select::Mask, reason) == 1);
+  CHECK(reason == "lowest E_mask (0.3)");
+  s.starts[1].diverged = true;  // only the dropped one is left
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 0);
+  s.starts[0].diverged = true;
+  CHECK_THROWS_AS(cop::choose_start(s, cop::Select::Iou, reason), Error);
+}
+
 TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:12", 5);

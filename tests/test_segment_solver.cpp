@@ -179,7 +179,10 @@ TEST_CASE("segment solver: a static object is found from its masks, starts batch
   pruned.keep = 1;
   const auto kept = solve_segment(energies, std::vector{far, near}, pruned);
   CHECK(kept[0].steps == 20);
+  CHECK(kept[0].dropped);
   CHECK(kept[1].steps == 150);
+  CHECK_FALSE(kept[1].dropped);
+  CHECK_FALSE(together[1].dropped);
   CHECK(kept[1].poses[0].isApprox(together[0].poses[0], 1e-5));
 
   // Batched starts do not interact: alone, the near start ends in the same place.

@@ -64,25 +64,6 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
   return s;
 }
 
-// The best start that did not diverge, and why.
-std::size_t choose(const SolvedSegment& s, Select select, std::string& reason) {
-  std::optional<std::size_t> best;
-  for (std::size_t i = 0; i < s.starts.size(); ++i) {
-    if (s.starts[i].diverged) continue;
-    const bool better = !best || (select == Select::Iou ? s.starts[i].iou > s.starts[*best].iou
-                                                        : s.starts[i].mask < s.starts[*best].mask);
-    if (better) best = i;
-  }
-  if (!best) throw Error(ErrorKind::Numerical, "every initialisation diverged");
-  char text[96];
-  if (select == Select::Iou)
-    std::snprintf(text, sizeof text, "highest mean IoU (%.3f)", s.starts[*best].iou);
-  else
-    std::snprintf(text, sizeof text, "lowest E_mask (%.4g)", s.starts[*best].mask);
-  reason = text;
-  return *best;
-}
-
 std::string describe(const hit::Segment& s, std::size_t index) {
   return "segment " + std::to_string(index) + " (" + hit::segment_type_name(s.type) + " " +
          std::to_string(s.first) + "-" + std::to_string(s.last) + ")";
@@ -118,6 +99,28 @@ std::string method_names() {
 
 int coarse_render_size(const CopSettings& c) {
   return c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
+}
+
+std::size_t choose_start(const SolvedSegment& s, Select select, std::string& reason) {
+  std::optional<std::size_t> best;
+  for (bool finished : {true, false}) {
+    for (std::size_t i = 0; i < s.starts.size(); ++i) {
+      const SolvedStart& st = s.starts[i];
+      if (st.diverged || st.dropped == finished) continue;
+      const bool better = !best || (select == Select::Iou ? st.iou > s.starts[*best].iou
+                                                          : st.mask < s.starts[*best].mask);
+      if (better) best = i;
+    }
+    if (best) break;
+  }
+  if (!best) throw Error(ErrorKind::Numerical, "every initialisation diverged");
+  char text[96];
+  if (select == Select::Iou)
+    std::snprintf(text, sizeof text, "highest mean IoU (%.3f)", s.starts[*best].iou);
+  else
+    std::snprintf(text, sizeof text, "lowest E_mask (%.4g)", s.starts[*best].mask);
+  reason = text;
+  return *best;
 }
 
 std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Order order) {
@@ -228,7 +231,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
     solved.starts.insert(solved.starts.end(), ran.begin(), ran.end());
     ++solved.visits;
     try {
-      solved.chosen = choose(solved, c.select, solved.reason);
+      solved.chosen = choose_start(solved, c.select, solved.reason);
     } catch (const Error& e) {
       throw Error(ErrorKind::Numerical, describe(seg, si) + ": " + e.what());
     }

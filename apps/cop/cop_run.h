@@ -119,6 +119,13 @@ struct CopResult {
 // visit each segment once, in order.
 std::vector<std::size_t> visiting_order(const hit::Bundle& bundle, Method method, Order order);
 
+// The best of a segment's starts by `select` among those that ran to the end without
+// diverging, else among the dropped ones, and why ("highest mean IoU (0.912)"). A dropped
+// start's pose is half-optimised; at full size its IoU can still beat the finished starts', as
+// a cup's prior dropped at step 40 did, turned 73 degrees. Throws copvk::Error (Numerical)
+// when every start diverged.
+std::size_t choose_start(const SolvedSegment& segment, Select select, std::string& reason);
+
 // Throws copvk::Error (InvalidInput) for a segment without usable frames, (Numerical) when
 // every initialisation of a segment diverges. `on_step` is called after each optimiser step.
 CopResult run_cop(const Context& context, const hit::Bundle& bundle, const CopSettings& settings,

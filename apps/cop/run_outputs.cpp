@@ -61,7 +61,7 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
       std::string source = st.source;
       if (st.diverged)
         source += " (diverged after " + std::to_string(st.steps) + " steps)";
-      else if (st.steps < r.iterations)
+      else if (st.dropped)
         source += " (dropped after " + std::to_string(st.steps) + " steps)";
       std::optional<double> add;
       if (truth_object) {

@@ -148,6 +148,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     s.total = e.total[k] + s.smoothness;
     for (std::uint32_t t = 0; t < T; ++t) s.iou += ious[k * T + t] / T;
     s.diverged = runs[k].diverged;
+    s.dropped = runs[k].dropped;
     s.steps = runs[k].steps;
     s.zeroed_gradients = runs[k].zeroed;
     out.push_back(std::move(s));

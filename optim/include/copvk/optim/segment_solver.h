@@ -54,6 +54,8 @@ struct SolvedStart {
   // The parameters stopped being usable (non-finite, a rotation that cannot be rebuilt, a
   // non-positive scale); the poses are the last usable ones.
   bool diverged = false;
+  // Stopped by pruning (SolverSettings::keep): the poses are those of the step it stopped at.
+  bool dropped = false;
   int steps = 0;  // steps taken: fewer than the iterations when it diverged or was dropped
   std::size_t zeroed_gradients = 0;  // non-finite gradient entries taken as 0
 };
