@@ -11,6 +11,7 @@ target_link_libraries(copvk_reference PUBLIC copvk::engine)
 # The heaviest under the sanitizers first, so that the sanitizer pass's ctest -j starts them early.
 set(copvk_test_files
   test_cop_run.cpp
+  test_mask_fit.cpp
   test_eval.cpp
   test_synth.cpp
   test_grasps.cpp

@@ -5,6 +5,9 @@ add_library(copvk_cop STATIC
   grasp_priors_file.cpp
   segment_input.cpp
   initialisations.cpp
+  mask_fit.cpp
+  unseen_hand_frames.cpp
+  tracked_start.cpp
   cop_run.cpp
   run_outputs.cpp)
 add_library(copvk::cop ALIAS copvk_cop)

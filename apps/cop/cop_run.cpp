@@ -1,10 +1,13 @@
 #include "cop/cop_run.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 
 #include "cop/initialisations.h"
+#include "cop/run_outputs.h"
+#include "cop/tracked_start.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/mesh_simplification.h"
@@ -36,12 +39,16 @@ ObjectModel object_model(const hit::Bundle& b) {
 
 bool propagates(Method m) { return m == Method::Cop; }
 
+// (R / 256)^2: the blur is given at R = 256 and kept the same fraction of the crop.
+float blur_scale(const CopSettings& c) {
+  return float(c.render_size * c.render_size) / (256.0f * 256.0f);
+}
+
 SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool scale,
                                const SegmentInput& input, const VertexMoments& moments) {
   SolverSettings s;
-  const float per_256 = float(c.render_size * c.render_size) / (256.0f * 256.0f);
-  s.sigma_start = c.sigma_start_256 * per_256;
-  s.sigma_end = c.sigma_end_256 * per_256;
+  s.sigma_start = c.sigma_start_256 * blur_scale(c);
+  s.sigma_end = c.sigma_end_256 * blur_scale(c);
   s.prune_after = int(c.prune_fraction * c.iterations);
   s.keep = c.keep;
   s.iterations = c.iterations;
@@ -62,6 +69,26 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
                           : c.lambda_phys;
   g.push = g.pull = hand && g.physical_weight > 0;
   return s;
+}
+
+MaskFitSettings mask_fit_settings(const CopSettings& c) {
+  MaskFitSettings m;
+  m.iterations = c.mask_fit_iterations;
+  m.adam.learning_rate = c.learning_rate;
+  m.sigma_start = c.sigma_start_256 * blur_scale(c);
+  m.sigma_end = c.sigma_end_256 * blur_scale(c);
+  return m;
+}
+
+// The static segment beyond an unstable neighbour of stable grasp `to` on the side `step`
+// (-1 before, +1 after), where there is one.
+std::optional<std::size_t> static_beyond_unstable(const hit::Bundle& b, std::size_t to, int step) {
+  const long u = long(to) + step, s = long(to) + 2 * step;
+  if (s < 0 || s >= long(b.segments.size())) return std::nullopt;
+  if (b.segments[std::size_t(u)].type != hit::SegmentType::Unstable ||
+      b.segments[std::size_t(s)].type != hit::SegmentType::Static)
+    return std::nullopt;
+  return std::size_t(s);
 }
 
 std::string describe(const hit::Segment& s, std::size_t index) {
@@ -153,8 +180,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   const ObjectModel object = object_model(b);
   RenderSettings render;
   render.width = render.height = std::uint32_t(c.render_size);
-  const float per_256 = float(c.render_size * c.render_size) / (256.0f * 256.0f);
-  render.sigma_px = c.sigma_start_256 * per_256;
+  render.sigma_px = c.sigma_start_256 * blur_scale(c);
   const VertexMoments moments = vertex_moments(object.mesh.vertices);
   SegmentEnergies energies(context, object.mesh, render);
   std::optional<SegmentEnergies> coarse_energies;
@@ -189,6 +215,8 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
     result.segments[i].input = segment_input(b, b.segments[i], c.frames, c.render_size);
   std::vector<std::optional<SegmentFrames>> coarse_inputs(b.segments.size());  // on first visit
 
+  const MaskFitSettings mask_fit = mask_fit_settings(c);
+  std::vector<std::array<bool, 2>> tracked(b.segments.size(), {false, false});  // by side
   std::optional<std::size_t> previous;
   for (std::size_t v = 0; v < result.visits.size(); ++v) {
     const std::size_t si = result.visits[v];
@@ -211,6 +239,17 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
                                         solved.input, c.into_unstable == IntoUnstable::AtRest));
     }
     const auto begin = std::chrono::steady_clock::now();
+    if (seg.type == hit::SegmentType::Stable && c.tracked_start && propagates(c.method))
+      for (int side = 0; side < 2; ++side) {
+        const auto from = static_beyond_unstable(b, si, side == 0 ? -1 : 1);
+        if (!from || tracked[si][side] || result.segments[*from].visits == 0) continue;
+        const SolvedSegment& s = result.segments[*from];
+        const SolvedStart& best = s.starts[s.chosen];
+        tracked[si][side] = true;
+        if (auto start = tracked_start(energies, b, *from, best.poses[0], best.scale, si,
+                                       solved.input, c.render_size, mask_fit))
+          starts.push_back(*start);
+      }
     energies.set_segment(solved.input.energies);
     if (coarse_energies) {
       std::optional<SegmentFrames>& frames = coarse_inputs[si];
@@ -236,6 +275,13 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
       throw Error(ErrorKind::Numerical, describe(seg, si) + ": " + e.what());
     }
     previous = si;
+  }
+  if (c.unseen_hand == UnseenHand::Fit) {
+    const auto begin = std::chrono::steady_clock::now();
+    result.unseen_hand =
+        track_unseen_hand_frames(energies, b, pose_samples(result), c.render_size, mask_fit);
+    result.unseen_hand_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }
   return result;
 }

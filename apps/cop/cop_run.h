@@ -11,6 +11,7 @@
 
 #include "cop/grasp_priors_file.h"
 #include "cop/segment_input.h"
+#include "cop/unseen_hand_frames.h"
 #include "copvk/engine/context.h"
 #include "copvk/optim/segment_solver.h"
 #include "hit/bundle.h"
@@ -40,6 +41,10 @@ enum class ScaleMode { Auto, Optimise, Fixed };
 // the world in every frame, or moving with the hand from the transition frame (the released
 // code: every frame starts from that frame's T_hand_from_object).
 enum class IntoUnstable { AtRest, WithHand };
+// Frames of hand segments where the object is seen but the hand is not: fitted to the mask
+// alone from their neighbours (cop/unseen_hand_frames.h), or interpolated like the frames
+// that were not sampled.
+enum class UnseenHand { Fit, Interpolate };
 
 struct CopSettings {
   Method method = Method::Cop;
@@ -55,7 +60,12 @@ struct CopSettings {
   Select select = Select::Iou;
   Order order = Order::Circle;
   IntoUnstable into_unstable = IntoUnstable::AtRest;
-  bool unstable_sg = false;  // E_SG in unstable segments too (the released code's behaviour)
+  UnseenHand unseen_hand = UnseenHand::Fit;
+  // A stable grasp with an unstable segment and then a solved static one on a side also starts
+  // from the static pose followed to it by the masks alone (cop/tracked_start.h; COP only).
+  bool tracked_start = true;
+  int mask_fit_iterations = 50;  // per frame, for both
+  bool unstable_sg = false;      // E_SG in unstable segments too (the released code's behaviour)
   int render_size = 256;
   // The soft silhouette's blur in px^2 at R = 256, scaled by (R / 256)^2 so that it is the
   // same fraction of the crop at any R: from SPEC.md's 1.64 at the first step down to
@@ -111,6 +121,8 @@ struct CopResult {
   int iterations = 0;                                 // per visit
   std::size_t coarse_faces = 0, coarse_vertices = 0;  // the coarse stage's mesh (0: none)
   double coarse_mesh_error = 0;                       // its deviation, relative to the extent
+  std::vector<TrackedFrame> unseen_hand;              // the unseen-hand frames fitted
+  double unseen_hand_seconds = 0;
 };
 
 // The segments in the order they are solved: Circle starts at the longest static segment (the

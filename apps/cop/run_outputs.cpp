@@ -40,6 +40,9 @@ std::vector<results::PoseSample> pose_samples(const CopResult& r) {
       out.push_back({s.input.frames[t], si,
                      hit::matrix4(s.input.camera_from_frame[t] * best.poses[t]), best.scale});
   }
+  for (const TrackedFrame& f : r.unseen_hand)
+    out.push_back({f.fit.pose.frame_index, f.segment, hit::matrix4(f.fit.pose.T_camera_from_object),
+                   f.fit.pose.scale, true});
   return out;
 }
 

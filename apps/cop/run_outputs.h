@@ -12,7 +12,8 @@
 
 namespace copvk::cop {
 
-// The chosen initialisation's pose at every sampled frame, in the camera frame.
+// The chosen initialisation's pose at every sampled frame and the fitted unseen-hand frames,
+// in the camera frame.
 std::vector<results::PoseSample> pose_samples(const CopResult& result);
 
 std::vector<results::SegmentReport> segment_reports(const hit::Bundle& bundle,

@@ -85,9 +85,11 @@ void add_run_command(CLI::App& app) {
     info.settings["coarse_faces"] = result.coarse_faces;
     info.settings["coarse_vertices"] = result.coarse_vertices;
     info.settings["coarse_mesh_error"] = result.coarse_mesh_error;
+    info.settings["unseen_hand_frames_fitted"] = result.unseen_hand.size();
     info.settings["priors"] = priors ? a->priors : "none (SO(3) spread)";
     for (std::size_t si = 0; si < result.segments.size(); ++si)
       info.timings_s.emplace_back("segment " + std::to_string(si), result.segments[si].seconds);
+    info.timings_s.emplace_back("unseen-hand frames", result.unseen_hand_seconds);
     info.timings_s.emplace_back("optimisation", solve_s);
     info.timings_s.emplace_back("total", seconds_since(start));
     results::write_run_json(out / "run.json", info);

@@ -28,6 +28,11 @@ cop::CopSettings SolverOptions::parsed() const {
   s.into_unstable = parse_choice<cop::IntoUnstable>(
       "--into-unstable", into_unstable,
       {{"rest", cop::IntoUnstable::AtRest}, {"hand", cop::IntoUnstable::WithHand}});
+  s.unseen_hand = parse_choice<cop::UnseenHand>(
+      "--unseen-hand", unseen_hand,
+      {{"fit", cop::UnseenHand::Fit}, {"interpolate", cop::UnseenHand::Interpolate}});
+  s.tracked_start =
+      parse_choice<bool>("--tracked-start", tracked_start, {{"on", true}, {"off", false}});
   s.scale = parse_choice<cop::ScaleMode>("--scale", scale,
                                          {{"auto", cop::ScaleMode::Auto},
                                           {"optimise", cop::ScaleMode::Optimise},
@@ -47,6 +52,9 @@ nlohmann::json SolverOptions::to_json() const {
           {"select", select},
           {"order", order},
           {"into_unstable", into_unstable},
+          {"unseen_hand", unseen_hand},
+          {"tracked_start", tracked_start},
+          {"mask_fit_iters", s.mask_fit_iterations},
           {"unstable_sg", s.unstable_sg},
           {"scale", scale},
           {"render_size", s.render_size},
@@ -80,6 +88,15 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
   cmd.add_option("--into-unstable", o.into_unstable,
                  "Static pose into the next unstable segment: the object at rest (rest) or "
                  "moving with the hand (hand; the released code)");
+  cmd.add_option("--unseen-hand", o.unseen_hand,
+                 "Frames of hand segments where the hand is not seen: fitted to the object mask "
+                 "from their neighbours (fit) or interpolated (interpolate)");
+  cmd.add_option("--tracked-start", o.tracked_start,
+                 "A stable grasp also starts from the static pose beyond its unstable "
+                 "neighbour, followed by the masks (on) or not (off)");
+  cmd.add_option("--mask-fit-iters", s.mask_fit_iterations,
+                 "Adam steps per frame fitted to its mask alone")
+      ->check(CLI::Range(0, 100000));
   cmd.add_flag("--unstable-sg", s.unstable_sg, "E_SG in unstable segments too");
   cmd.add_option("--scale", o.scale, "Object scale: auto, optimise or fixed");
   cmd.add_option("--render-size", s.render_size, "Crop render size R")->check(CLI::Range(16, 1024));

@@ -10,7 +10,8 @@ namespace copvk::cli {
 
 struct SolverOptions {
   cop::CopSettings settings;
-  std::string select = "iou", order = "circle", scale = "auto", into_unstable = "rest";
+  std::string select = "iou", order = "circle", scale = "auto", into_unstable = "rest",
+              unseen_hand = "fit", tracked_start = "on";
 
   // `settings` with the named choices parsed (a clear error names the option and the choices).
   cop::CopSettings parsed() const;

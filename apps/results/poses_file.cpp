@@ -33,11 +33,12 @@ struct Frames {
 };
 
 FramePose record(const Frames& fr, std::size_t f, std::size_t segment, const Matrix4& camera_pose,
-                 double scale, bool optimised) {
+                 double scale, bool optimised, bool mask_only = false) {
   FramePose p;
   p.frame = fr.b.frames[f].number;
   p.segment = segment;
   p.optimised = optimised;
+  p.mask_only = mask_only;
   p.scale = scale;
   p.T_camera_from_object = camera_pose;
   const auto world = fr.camera_pose(f);
@@ -100,8 +101,8 @@ std::vector<FramePose> complete_poses(const hit::Bundle& bundle,
       while (next < seg_samples.size() && seg_samples[next].frame_index < f) ++next;
       FramePose p;
       if (next < seg_samples.size() && seg_samples[next].frame_index == f) {
-        p = record(fr, f, si, seg_samples[next].T_camera_from_object, seg_samples[next].scale,
-                   true);
+        p = record(fr, f, si, seg_samples[next].T_camera_from_object, seg_samples[next].scale, true,
+                   seg_samples[next].mask_only);
       } else if (next == 0 || next == seg_samples.size()) {
         const PoseSample& s = seg_samples[next == 0 ? 0 : next - 1];
         p = record(fr, f, si, between(fr, si, f, s, s, 0), s.scale, false);
@@ -128,6 +129,7 @@ void write_poses_json(const std::filesystem::path& file, const std::vector<Frame
         {{"frame", p.frame},
          {"segment", p.segment},
          {"optimised", p.optimised},
+         {"mask_only", p.mask_only},
          {"T_world_from_object", matrix_json(p.T_world_from_object)},
          {"T_camera_from_object", matrix_json(p.T_camera_from_object)},
          {"T_hand_from_object",

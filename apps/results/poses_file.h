@@ -16,12 +16,14 @@ struct PoseSample {
   std::size_t segment = 0;      // into Bundle::segments
   hit::Matrix4 T_camera_from_object{};
   double scale = 1;
+  bool mask_only = false;  // fitted to the object mask alone: the segment's hand is not seen
 };
 
 struct FramePose {
   std::int64_t frame = 0;
   std::size_t segment = 0;
   bool optimised = false;
+  bool mask_only = false;  // optimised to the object mask alone (PoseSample::mask_only)
   hit::Matrix4 T_world_from_object{}, T_camera_from_object{};
   std::optional<hit::Matrix4> T_hand_from_object;  // hand segments where the hand is seen
   double scale = 1;
@@ -37,8 +39,9 @@ struct FramePose {
 std::vector<FramePose> complete_poses(const hit::Bundle& bundle,
                                       const std::vector<PoseSample>& samples);
 
-// {"copvk_poses": 1, "frames": [{"frame", "segment", "optimised", "T_world_from_object",
-// "T_camera_from_object", "T_hand_from_object" (or null), "scale"}]}, written atomically.
+// {"copvk_poses": 1, "frames": [{"frame", "segment", "optimised", "mask_only",
+// "T_world_from_object", "T_camera_from_object", "T_hand_from_object" (or null), "scale"}]},
+// written atomically.
 void write_poses_json(const std::filesystem::path& file, const std::vector<FramePose>& poses);
 
 }  // namespace copvk::results

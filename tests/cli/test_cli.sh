@@ -147,7 +147,26 @@ unstable = [i for s in segs if s["type"] == "unstable" for i in s["initialisatio
 assert unstable and all(i["energies"]["push"] == 0 and i["energies"]["pull"] == 0 for i in unstable)
 assert settings["into_unstable"] == "rest", settings
 assert any(i["source"].endswith("(static), at rest") for i in unstable), unstable
+assert settings["tracked_start"] == "on" and settings["unseen_hand"] == "fit", settings
+stable = [i["source"] for s in segs if s["type"] == "stable" for i in s["initialisations"]]
+assert any(s.startswith("tracked from segment ") and s.endswith(" frames by mask") for s in stable), stable
+frames = json.load(open(out / "poses.json"))["frames"]
+assert all(isinstance(f["mask_only"], bool) for f in frames), frames[0]
 PY
+run 0 "wrote $dir/cop10: poses.json" run "$dir/synth" -o "$dir/cop10" --iters 2 --frames 2 --render-size 48 --tracked-start off --unseen-hand interpolate --progress none
+"$python" - "$dir/cop10" <<'PY' || fail "--tracked-start off or --unseen-hand interpolate did not hold"
+import json, sys, pathlib
+out = pathlib.Path(sys.argv[1])
+settings = json.load(open(out / "run.json"))["settings"]
+assert settings["tracked_start"] == "off" and settings["unseen_hand"] == "interpolate", settings
+assert settings["unseen_hand_frames_fitted"] == 0, settings
+segs = json.load(open(out / "segments.json"))["segments"]
+assert not any(i["source"].startswith("tracked") for s in segs for i in s["initialisations"])
+assert not any(f["mask_only"] for f in json.load(open(out / "poses.json"))["frames"])
+PY
+run 2 '--tracked-start "maybe": expected off, on' run "$dir/synth" -o "$dir/cop11" --tracked-start maybe
+run 2 '--unseen-hand "guess": expected fit, interpolate' run "$dir/synth" -o "$dir/cop11" --unseen-hand guess
+[ ! -e "$dir/cop11" ] || fail "a run refused for --tracked-start or --unseen-hand created its output directory"
 run 0 "wrote $dir/cop8: poses.json" run "$dir/synth" -o "$dir/cop8" --iters 2 --frames 2 --render-size 48 --into-unstable hand --progress none
 "$python" - "$dir/cop8" <<'PY' || fail "--into-unstable hand still started an unstable segment at rest"
 import json, sys, pathlib
