@@ -2,10 +2,10 @@
 // Frames of hand segments where the object is seen but the segment's hand is not (the hand
 // estimator missed it, or it is out of view). Such a frame has no T_camera_from_hand to carry a
 // pose in the hand frame, so the segment solver cannot use it, and a pose interpolated or held
-// from the frames that have one misses the object moving in the hand: a pan lifted while its
-// handle hand was out of view for 14 frames ended 17 cm off. Here each such frame is fitted to
-// its object mask alone, starting from the pose of its neighbour, frame by frame inwards from
-// both ends of each run of them.
+// from the frames that have one misses the object moving in the hand: a pan held for 13 frames
+// while its handle hand, out of view, lifted it ended up to 17 cm off. Here each such frame is
+// fitted to its object mask alone, starting from the pose of its neighbour, frame by frame
+// inwards from both ends of each run of them.
 #include <cstddef>
 #include <vector>
 
