@@ -17,14 +17,6 @@ Eigen::Isometry3d world_from_camera(const hit::Bundle& b, std::size_t i) {
   return hit::isometry(*b.frames[i].T_world_from_camera);
 }
 
-std::size_t nearest(const std::vector<std::size_t>& frames, std::size_t i) {
-  std::size_t best = 0;
-  for (std::size_t t = 1; t < frames.size(); ++t)
-    if (std::abs(double(frames[t]) - double(i)) < std::abs(double(frames[best]) - double(i)))
-      best = t;
-  return best;
-}
-
 }  // namespace
 
 Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& in) {
@@ -121,17 +113,14 @@ SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const Segm
   const hit::Segment& fs = b.segments[from];
   // The solved frame nearest the other segment, and the other segment's frame nearest that.
   const std::size_t edge = to > from ? fs.last_index : fs.first_index;
-  const std::size_t t_from = nearest(from_in.frames, edge);
+  const std::size_t t_from = nearest_frame(from_in.frames, edge);
   const std::size_t f = from_in.frames[t_from];
-  const std::size_t t_to = nearest(to_in.frames, f);
+  const std::size_t t_to = nearest_frame(to_in.frames, f);
   const std::size_t g = to_in.frames[t_to];
   const Eigen::Isometry3d camera_from_object = from_in.camera_from_frame[t_from] * poses[t_from];
   // T_camera_from_object at the other segment's frame h, the object not having moved.
   const auto at_frame = [&](std::size_t h) {
-    if (h == f || !b.frames[f].T_world_from_camera || !b.frames[h].T_world_from_camera)
-      return camera_from_object;
-    return Eigen::Isometry3d(world_from_camera(b, h).inverse() * world_from_camera(b, f) *
-                             camera_from_object);
+    return at_rest_in_frame(b, camera_from_object, f, h);
   };
   SegmentStart s;
   s.T_frame_from_object = to_in.camera_from_frame[t_to].inverse() * at_frame(g);

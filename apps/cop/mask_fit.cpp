@@ -2,8 +2,8 @@
 
 #include <map>
 
+#include "cop/segment_input.h"
 #include "copvk/optim/row_major.h"
-#include "hit/eigen_pose.h"
 #include "hit/frame_crop.h"
 
 namespace copvk::cop {
@@ -67,11 +67,7 @@ void fit_one_scale(SegmentEnergies& energies, const hit::Bundle& b,
 FramePoseGuess carried(const hit::Bundle& b, const FramePoseGuess& from, std::size_t i) {
   FramePoseGuess a = from;
   a.frame_index = i;
-  const auto& wi = b.frames[i].T_world_from_camera;
-  const auto& wf = b.frames[from.frame_index].T_world_from_camera;
-  if (wi && wf)
-    a.T_camera_from_object =
-        hit::isometry(*wi).inverse() * hit::isometry(*wf) * from.T_camera_from_object;
+  a.T_camera_from_object = at_rest_in_frame(b, from.T_camera_from_object, from.frame_index, i);
   return a;
 }
 

@@ -58,6 +58,22 @@ std::optional<Eigen::Isometry3d> camera_from_segment_frame(const hit::Bundle& b,
   return hit::isometry(*it->second.T_camera_from_hand[i]);
 }
 
+std::size_t nearest_frame(const std::vector<std::size_t>& frames, std::size_t i) {
+  std::size_t best = 0;
+  for (std::size_t t = 1; t < frames.size(); ++t)
+    if (std::abs(double(frames[t]) - double(i)) < std::abs(double(frames[best]) - double(i)))
+      best = t;
+  return best;
+}
+
+Eigen::Isometry3d at_rest_in_frame(const hit::Bundle& b,
+                                   const Eigen::Isometry3d& camera_from_object, std::size_t f,
+                                   std::size_t h) {
+  const auto &wf = b.frames[f].T_world_from_camera, &wh = b.frames[h].T_world_from_camera;
+  if (h == f || !wf || !wh) return camera_from_object;
+  return hit::isometry(*wh).inverse() * hit::isometry(*wf) * camera_from_object;
+}
+
 std::vector<std::size_t> valid_frames(const hit::Bundle& b, const hit::Segment& s) {
   std::vector<std::size_t> out;
   for (std::size_t i = s.first_index; i <= s.last_index; ++i)

@@ -35,4 +35,14 @@ std::optional<Eigen::Isometry3d> camera_from_segment_frame(const hit::Bundle& bu
                                                            const hit::Segment& segment,
                                                            std::size_t i);
 
+// The position in `frames` (bundle frame indices) of the frame nearest frame i, the first of
+// two as near.
+std::size_t nearest_frame(const std::vector<std::size_t>& frames, std::size_t i);
+
+// A resting object's T_camera_from_object at frame f, in frame h's camera: through the world
+// where both frames have camera poses, else (and at h = f) unchanged.
+Eigen::Isometry3d at_rest_in_frame(const hit::Bundle& bundle,
+                                   const Eigen::Isometry3d& camera_from_object, std::size_t f,
+                                   std::size_t h);
+
 }  // namespace copvk::cop

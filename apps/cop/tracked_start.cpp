@@ -1,6 +1,5 @@
 #include "cop/tracked_start.h"
 
-#include <cstdlib>
 #include <vector>
 
 #include "hit/eigen_pose.h"
@@ -40,11 +39,7 @@ std::optional<SegmentStart> tracked_start(SegmentEnergies& energies, const hit::
     s.T_frame_from_object = hand->inverse() * end.T_camera_from_object;
     return s;
   }
-  std::size_t t = 0;
-  for (std::size_t k = 1; k < to_in.frames.size(); ++k)
-    if (std::labs(long(to_in.frames[k]) - long(grasp_edge)) <
-        std::labs(long(to_in.frames[t]) - long(grasp_edge)))
-      t = k;
+  const std::size_t t = nearest_frame(to_in.frames, grasp_edge);
   s.T_frame_from_object =
       to_in.camera_from_frame[t].inverse() * carried(b, end, to_in.frames[t]).T_camera_from_object;
   return s;

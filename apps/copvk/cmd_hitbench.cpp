@@ -167,7 +167,8 @@ void add_hitbench_command(CLI::App& app) {
          << c.lambda_phys_unstable.value_or(c.lambda_phys) << "); best start by "
          << a->solver.select << ", segments visited in " << a->solver.order
          << " order, static poses into unstable segments "
-         << (a->solver.into_unstable == "hand" ? "moving with the hand" : "at rest")
+         << (solver.into_unstable == cop::IntoUnstable::WithHand ? "moving with the hand"
+                                                                 : "at rest")
          << ". Device: " << context.device_info().name << ".";
     nlohmann::json settings = a->solver.to_json();
     settings.update({{"hits", hits.size()},
