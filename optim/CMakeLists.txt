@@ -20,7 +20,8 @@ add_library(copvk_optim STATIC
   src/segment_solver.cpp
   src/temporal_smoothness.cpp
   src/mesh_symmetry.cpp
-  src/mesh_simplification.cpp)
+  src/mesh_simplification.cpp
+  src/resting_poses.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -13,6 +13,7 @@ layout(push_constant) uniform GeometryParams {
   uint n_fingertip_contacts; // contact vertices of the fingertip regions, which come first
   uint n_clusters;   // clusters of object vertices for E_pull's nearest-vertex search
   uint frame;        // the frame of a per-frame dispatch (E_push)
+  float pull_reach;  // E_pull's per-fingertip distance counts up to this (metres; may be inf)
 } gp;
 
 // A pose texel block: rows of R | t (T_hand_from_object), then (scale, lambda_f, 0, 0).

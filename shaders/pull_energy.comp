@@ -5,7 +5,8 @@
 // the earlier contact vertex) adds 0.1 lambda_f d / (fingertip regions) to the energy. An
 // empty region adds 0 and still counts in the mean, as the reference code's scatter_min does.
 // Out per invocation: (energy, object vertex as uint bits, 1 if it has a gradient, 0), dE/do,
-// dE/dn: the gradient flows through d only (the choices are piecewise constant).
+// dE/dn: the gradient flows through d only (the choices are piecewise constant). A fingertip
+// farther than the reach adds w reach and no gradient: it is not pulled (min(d, reach)).
 #include "geometry_params.glsl"
 layout(local_size_x = 64) in;
 layout(binding = 0) uniform samplerBuffer nearest_texels;
@@ -34,9 +35,11 @@ void main() {
   float lambda = texelFetch(pose_texels, int(POSE_TEXELS * kt + 3u)).y;
   float w = gp.pull_weight * lambda / float(R);
   float s = sign(head.x);
-  pull_out[3u * id] = vec4(found ? w * best : 0.0, head.y, found ? 1.0 : 0.0, 0.0);
+  bool pulled = found && best < gp.pull_reach;
+  pull_out[3u * id] =
+      vec4(found ? w * min(best, gp.pull_reach) : 0.0, head.y, pulled ? 1.0 : 0.0, 0.0);
   pull_out[3u * id + 1u] =
-      vec4(found ? -w * s * texelFetch(nearest_texels, int(best_at + 2u)).xyz : vec3(0.0), 0.0);
+      vec4(pulled ? -w * s * texelFetch(nearest_texels, int(best_at + 2u)).xyz : vec3(0.0), 0.0);
   pull_out[3u * id + 2u] =
-      vec4(found ? w * s * texelFetch(nearest_texels, int(best_at + 1u)).xyz : vec3(0.0), 0.0);
+      vec4(pulled ? w * s * texelFetch(nearest_texels, int(best_at + 1u)).xyz : vec3(0.0), 0.0);
 }

@@ -42,7 +42,8 @@ set(copvk_test_files
   test_grasp_priors.cpp
   test_temporal_smoothness.cpp
   test_mesh_symmetry.cpp
-  test_mesh_simplification.cpp)
+  test_mesh_simplification.cpp
+  test_resting_poses.cpp)
 add_executable(copvk_tests
   test_main.cpp
   support/test_context.cpp

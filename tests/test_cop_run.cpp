@@ -225,7 +225,9 @@ TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop
   CHECK(steps == 60);
   CHECK_FALSE(r.scale_optimised);  // ground truth without a separate instance mesh
   REQUIRE(r.segments.size() == 1);
-  CHECK(r.segments[0].starts.size() == 10);  // the yaws; nothing to propagate from
+  // The yaws on each resting face; nothing to propagate from.
+  REQUIRE(!r.resting.empty());
+  CHECK(r.segments[0].starts.size() == r.resting.size() * settings.static_yaws);
   const auto poses = results::complete_poses(b, cop::pose_samples(r));
   REQUIRE(poses.size() == b.frames.size());
   const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
@@ -352,6 +354,37 @@ TEST_CASE("COP coarse to fine: geometry weighs the same at half the render size 
   CHECK(c.pull[0] == Approx(f.pull[0]).epsilon(1e-4));
 }
 
+TEST_CASE("COP finds a resting object whatever the mesh's frame and the world's up", "[cop]") {
+  // The same generated timeline with the mesh written in a random frame, then also the world
+  // turned at random (world.up says where up went): the resting-face starts find it as well.
+  for (const bool world : {false, true}) {
+    INFO("random world up " << world);
+    test::TempDir tmp;
+    synth::SynthOptions o;
+    o.output = tmp / "hit";
+    o.seed = 5;
+    o.timeline = "static:12";
+    o.frames = 24;
+    o.noise = synth::NoiseLevel::None;
+    o.image_scale = 0.5;
+    o.random_object_frame = true;
+    o.random_world_up = world;
+    synth::generate_bundle(test::context(), o, [](std::size_t, std::size_t) {});
+    const hit::Bundle b = hit::load_bundle(tmp / "hit");
+    REQUIRE(b.world_up);
+    CHECK((std::abs((*b.world_up)[2] - 1) > 1e-3) == world);
+    cop::CopSettings settings = resting_object_settings();
+    settings.frames = 8;  // four 96-pixel frames leave a mug's up and down to chance
+    settings.render_size = 128;
+    settings.iterations = 100;
+    const cop::CopResult r = cop::run_cop(test::context(), b, settings);
+    const auto poses = results::complete_poses(b, cop::pose_samples(r));
+    const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
+    INFO("ADD " << *m.segments[0].add_m << " m of a " << m.diameter_m << " m object");
+    CHECK((*m.segments[0].add_success)[2]);
+  }
+}
+
 TEST_CASE(
     "COP coarse to fine: three quarters of the steps at half the render size still find "
     "a resting object",
@@ -359,6 +392,10 @@ TEST_CASE(
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:12", 5);
   cop::CopSettings settings = resting_object_settings();
+  // The generated mug is z up: SPEC.md's ten upright starts. With the resting faces' forty, on
+  // four 96-pixel frames an upside-down mug can fit the masks as well (the invariance test
+  // below runs them at full size).
+  settings.static_starts = cop::StaticStarts::Paper;
   REQUIRE(settings.coarse_render_size == -1);  // the default: half the render size
   REQUIRE(settings.coarse_fraction == 0.75);
   REQUIRE(settings.coarse_mesh_fraction == 0.25);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -275,6 +276,35 @@ Segment clustered_segment(std::uint32_t seed) {
     for (int c = 0; c < 3; ++c) s.hand.positions[i + c] = d[c] / len * r;
   }
   return s;
+}
+
+TEST_CASE("E_pull with a reach stops pulling the fingertips beyond it", "[geometry]") {
+  // Contact vertices 3 mm to 3 cm off a ball: with a 1 cm reach some regions are pulled and
+  // some only add the reach.
+  const Segment s = clustered_segment(21);
+  reference::GeometryScene scene = reference_of(s);
+  const auto full = reference::geometry_energies(scene);
+  scene.pull_reach = 0.01;
+  const auto ref = reference::geometry_energies(scene);
+  GeometryEnergies energies(test::context(), s.object.vertices, s.normals);
+  energies.set_hand(s.hand);
+  GeometryTerms terms{false, false, true};
+  terms.pull_reach = 0.01f;
+  const GeometryResult gpu = energies.evaluate(s.poses, s.scales, terms);
+  for (std::size_t k = 0; k < s.scales.size(); ++k) {
+    INFO("init " << k);
+    REQUIRE(ref.pull[k] < full.pull[k]);  // some region lies beyond the reach
+    CHECK(relative(gpu.pull[k], ref.pull[k]) <= 1e-4);
+  }
+  const auto nonzero = [](const std::vector<double>& g) {
+    return std::count_if(g.begin(), g.end(), [](double x) { return x != 0; });
+  };
+  REQUIRE(nonzero(ref.grad_pull) > 0);                        // some are pulled
+  REQUIRE(nonzero(ref.grad_pull) < nonzero(full.grad_pull));  // not all of them
+  CHECK(relative_error(gpu.grad_vertices, ref.grad_pull) <= 1e-4);
+  CHECK(relative_error(
+            dense_normal_gradients(gpu, ref.grad_pull_normals.size(), s.object.vertex_count()),
+            ref.grad_pull_normals) <= 1e-4);
 }
 
 TEST_CASE("E_pull's clustered search finds the brute-force nearest vertex", "[geometry]") {

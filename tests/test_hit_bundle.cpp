@@ -104,6 +104,35 @@ TEST_CASE("HIT bundle: optional parts, per-frame cameras, symmetries and warning
   CHECK_THAT(b.warnings[0], Contains("frames[0].colour") && Contains("unknown member"));
 }
 
+TEST_CASE("HIT bundle: the world's and the object's up", "[hit]") {
+  TempDir dir;
+  HitFixture fixture(dir.path());
+  fixture.doc["world"]["up"] = {0, 2, 0};
+  fixture.doc["object"]["up"] = {0, 0, -3};
+  fixture.write_json();
+  hit::Bundle b = hit::load_bundle(dir.path());
+  REQUIRE(b.world_up);
+  CHECK((*b.world_up == std::array<double, 3>{0, 1, 0}));  // normalised
+  REQUIRE(b.object.up);
+  CHECK((*b.object.up == std::array<double, 3>{0, 0, -1}));
+  CHECK(b.warnings.empty());
+  // Not declared: +z assumed, and said, where a static segment needs it.
+  fixture.doc.erase("world");
+  fixture.write_json();
+  b = hit::load_bundle(dir.path());
+  CHECK_FALSE(b.world_up);
+  CHECK((hit::world_up_or_z(b) == std::array<double, 3>{0, 0, 1}));
+  REQUIRE(b.warnings.size() == 1);
+  CHECK_THAT(b.warnings[0], Contains("world.up is not declared") && Contains("+z"));
+  for (auto& s : fixture.doc["segments"])
+    if (s["type"] == "static") {
+      s["type"] = "unstable";
+      s["hand"] = "left";
+    }
+  fixture.write_json();
+  CHECK(hit::load_bundle(dir.path()).warnings.empty());  // no static segment: nothing assumed
+}
+
 TEST_CASE("HIT bundle: broken bundles name the file, the JSON path and what was expected",
           "[hit][errors]") {
   struct Case {
@@ -116,6 +145,19 @@ TEST_CASE("HIT bundle: broken bundles name the file, the JSON path and what was 
        [](HitFixture& f) { f.doc["copvk_hit"] = 2; },
        {"hit.json: copvk_hit: format version 2 is not supported", "reads version 1"}},
       {"missing name", [](HitFixture& f) { f.doc.erase("name"); }, {"hit.json: name: missing"}},
+      {"zero world up",
+       [](HitFixture& f) {
+         f.doc["world"]["up"] = {0, 0, 0};
+       },
+       {"hit.json: world.up: expected a non-zero direction"}},
+      {"short object up",
+       [](HitFixture& f) {
+         f.doc["object"]["up"] = {0, 1};
+       },
+       {"hit.json: object.up"}},
+      {"world not an object",
+       [](HitFixture& f) { f.doc["world"] = 3; },
+       {"hit.json: world: expected an object"}},
       {"zero focal length",
        [](HitFixture& f) { f.doc["camera"]["fx"] = 0; },
        {"camera.fx: expected a focal length > 0 pixels"}},

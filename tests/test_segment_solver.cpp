@@ -185,6 +185,21 @@ TEST_CASE("segment solver: a static object is found from its masks, starts batch
   CHECK_FALSE(together[1].dropped);
   CHECK(kept[1].poses[0].isApprox(together[0].poses[0], 1e-5));
 
+  // Many starts are thinned in stages: 9 -> 3 at step 20, -> 1 at step 40; the near one stays.
+  std::vector<SegmentStart> many(8, far);
+  many.push_back(near);
+  const auto staged = solve_segment(energies, many, pruned);
+  std::size_t at_20 = 0, at_40 = 0;
+  for (std::size_t k = 0; k < 8; ++k) {
+    CHECK(staged[k].dropped);
+    at_20 += staged[k].steps == 20;
+    at_40 += staged[k].steps == 40;
+  }
+  CHECK(at_20 == 6);
+  CHECK(at_40 == 2);
+  CHECK(staged[8].steps == 150);
+  CHECK_FALSE(staged[8].dropped);
+
   // Batched starts do not interact: alone, the near start ends in the same place.
   const auto alone = solve_segment(energies, std::vector{near}, settings);
   CHECK(alone[0].poses[0].isApprox(together[0].poses[0], 1e-5));

@@ -19,6 +19,7 @@ namespace {
 struct ObjectModel {
   ObjectMesh mesh;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // of the bounding box, metres
+  double silhouette_area = 0;                        // mean, m^2
 };
 
 ObjectModel object_model(const hit::Bundle& b) {
@@ -34,10 +35,13 @@ ObjectModel object_model(const hit::Bundle& b) {
     hi = hi.cwiseMax(p);
   }
   o.centre = (lo + hi) / 2;
+  o.silhouette_area = mean_silhouette_area(o.mesh.vertices);
   return o;
 }
 
 bool propagates(Method m) { return m == Method::Cop; }
+
+constexpr double kIouTie = 0.005;  // mean IoUs closer than this fit the masks equally well
 
 // (R / 256)^2: the blur is given at R = 256 and kept the same fraction of the crop.
 float blur_scale(const CopSettings& c) {
@@ -68,6 +72,8 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
                           ? *c.lambda_phys_unstable
                           : c.lambda_phys;
   g.push = g.pull = hand && g.physical_weight > 0;
+  if (type == hit::SegmentType::Unstable && c.pull_reach_unstable > 0)
+    g.pull_reach = float(c.pull_reach_unstable);
   return s;
 }
 
@@ -141,6 +147,16 @@ std::size_t choose_start(const SolvedSegment& s, Select select, std::string& rea
     if (best) break;
   }
   if (!best) throw Error(ErrorKind::Numerical, "every initialisation diverged");
+  // An upright and an upside-down mug can fit the masks to within 0.001 IoU: between results
+  // that close, the start's preference (the steadier resting face) decides.
+  if (select == Select::Iou) {
+    const SolvedStart& top = s.starts[*best];
+    for (std::size_t i = 0; i < s.starts.size(); ++i) {
+      const SolvedStart& st = s.starts[i];
+      if (st.diverged || st.dropped != top.dropped || st.iou < top.iou - kIouTie) continue;
+      if (st.preference > s.starts[*best].preference) best = i;
+    }
+  }
   char text[96];
   if (select == Select::Iou)
     std::snprintf(text, sizeof text, "highest mean IoU (%.3f)", s.starts[*best].iou);
@@ -208,6 +224,8 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   result.scale_optimised =
       c.scale == ScaleMode::Optimise ||
       (c.scale == ScaleMode::Auto && !(b.ground_truth && !b.ground_truth->object_mesh));
+  result.resting =
+      resting_orientations(b, object.mesh.vertices, object.mesh.faces, c.static_starts);
   result.visits = visiting_order(b, c.method, c.order);
   result.iterations = c.iterations;
   result.segments.resize(b.segments.size());
@@ -225,10 +243,12 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
     std::vector<SegmentStart> starts;
     if (solved.visits == 0) {
       if (seg.type == hit::SegmentType::Static)
-        starts = static_starts(b, solved.input, object.centre, 1.0);
-      else if (seg.type == hit::SegmentType::Stable)
         starts =
-            stable_starts(c.priors, b.object.category, *seg.hand, solved.input, object.centre, 1.0);
+            static_starts(b, solved.input, result.resting, object.centre, 1.0, c.static_yaws,
+                          c.static_starts == StaticStarts::Resting ? object.silhouette_area : 0.0);
+      else if (seg.type == hit::SegmentType::Stable)
+        starts = stable_starts(c.priors, b.object.category, *seg.hand, solved.input, object.centre,
+                               1.0, c.spread_starts);
       else
         starts = unstable_starts(1.0);
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cop/grasp_priors_file.h"
+#include "cop/initialisations.h"
 #include "cop/segment_input.h"
 #include "cop/unseen_hand_frames.h"
 #include "copvk/engine/context.h"
@@ -52,11 +53,17 @@ struct CopSettings {
   double learning_rate = 1e-2;
   std::size_t frames = 30;  // sampled per segment
   float lambda_sg = 1, lambda_phys = 1;
-  // E_push and E_pull's weight in unstable segments (unset: lambda_phys). E_pull draws all five
-  // fingertips onto the object, which an unstable contact does not hold: at the truth of the
-  // generated timelines they are 1.7 cm off the surface there on average, 0.4 cm in stable
-  // grasps (`copvk grasps`, docs/benchmarks.md).
-  std::optional<float> lambda_phys_unstable;
+  // E_push and E_pull's weight in unstable segments (unset: lambda_phys, SPEC.md's). E_pull
+  // draws all five fingertips onto the object, which an unstable contact does not hold: at the
+  // truth of the generated timelines they are 1.7 cm off the surface there on average, 0.4 cm
+  // in stable grasps (`copvk grasps`, docs/benchmarks.md). 0 by default: on the independent
+  // generator's dev_hits unstable ADD@10 % is 100 % without them, 66.7 % with E_pull limited to
+  // 1 cm (pull_reach_unstable), 0 % with SPEC.md's.
+  std::optional<float> lambda_phys_unstable = 0.0f;
+  // In unstable segments a fingertip farther than this off the object (metres) is not pulled
+  // onto it (GeometryTerms::pull_reach; 0: no limit, SPEC.md's E_pull). Stable grasps keep
+  // SPEC.md's E_pull.
+  double pull_reach_unstable = 0;
   Select select = Select::Iou;
   Order order = Order::Circle;
   IntoUnstable into_unstable = IntoUnstable::AtRest;
@@ -66,6 +73,11 @@ struct CopSettings {
   bool tracked_start = true;
   int mask_fit_iterations = 50;  // per frame, for both
   bool unstable_sg = false;      // E_SG in unstable segments too (the released code's behaviour)
+  // Static segments start from the mesh's likely resting faces (or object.up), each at
+  // static_yaws turns about the world's up; Paper is SPEC.md's z-up mesh at the same yaws
+  // (cop/initialisations.h).
+  StaticStarts static_starts = StaticStarts::Resting;
+  std::size_t static_yaws = 10;
   int render_size = 256;
   // The soft silhouette's blur in px^2 at R = 256, scaled by (R / 256)^2 so that it is the
   // same fraction of the crop at any R: from SPEC.md's 1.64 at the first step down to
@@ -75,6 +87,10 @@ struct CopSettings {
   // (ground truth without ground_truth.object_mesh), optimised otherwise.
   ScaleMode scale = ScaleMode::Auto;
   const GraspPriors* priors = nullptr;
+  // Stable grasps of a category without priors start from this many rotations spread over
+  // SO(3) about the palm (SPEC.md: 10). On the HOT3D sample's mouse 10 and 32 end 6.3 cm off,
+  // 64 at 0.27 cm (docs/benchmarks.md).
+  std::size_t spread_starts = 64;
   // After this fraction of the steps only the `keep` starts with the highest mean IoU go on
   // (keep 0: all of them run every step).
   double prune_fraction = 0.2;
@@ -123,6 +139,7 @@ struct CopResult {
   double coarse_mesh_error = 0;                       // its deviation, relative to the extent
   std::vector<TrackedFrame> unseen_hand;              // the unseen-hand frames fitted
   double unseen_hand_seconds = 0;
+  std::vector<RestingOrientation> resting;  // what static segments started from
 };
 
 // The segments in the order they are solved: Circle starts at the longest static segment (the
@@ -132,10 +149,11 @@ struct CopResult {
 std::vector<std::size_t> visiting_order(const hit::Bundle& bundle, Method method, Order order);
 
 // The best of a segment's starts by `select` among those that ran to the end without
-// diverging, else among the dropped ones, and why ("highest mean IoU (0.912)"). A dropped
-// start's pose is half-optimised; at full size its IoU can still beat the finished starts', as
-// a cup's prior dropped at step 40 did, turned 73 degrees. Throws copvk::Error (Numerical)
-// when every start diverged.
+// diverging, else among the dropped ones, and why ("highest mean IoU (0.912)"); by IoU, of
+// those within 0.005 of the highest, the one whose start is preferred (SegmentStart::preference). A
+// dropped start's pose is half-optimised; at full size its IoU can still beat the finished starts',
+// as a cup's prior dropped at step 40 did, turned 73 degrees. Throws copvk::Error (Numerical) when
+// every start diverged.
 std::size_t choose_start(const SolvedSegment& segment, Select select, std::string& reason);
 
 // Throws copvk::Error (InvalidInput) for a segment without usable frames, (Numerical) when

@@ -3,8 +3,10 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
+#include "copvk/optim/resting_poses.h"
 #include "hit/eigen_pose.h"
 
 namespace copvk::cop {
@@ -17,9 +19,54 @@ Eigen::Isometry3d world_from_camera(const hit::Bundle& b, std::size_t i) {
   return hit::isometry(*b.frames[i].T_world_from_camera);
 }
 
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+// Andrew's monotone chain; the points are reordered.
+double convex_hull_area(std::vector<Eigen::Vector2d>& p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  double area = 0;
+  for (std::size_t i = 0; i + 1 < k; ++i)
+    area += hull[i].x() * hull[i + 1].y() - hull[i + 1].x() * hull[i].y();
+  return std::abs(area) / 2;
+}
+
 }  // namespace
 
-Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& in) {
+double mean_silhouette_area(std::span<const float> vertices) {
+  const std::size_t n = vertices.size() / 3, directions = 64;
+  if (n < 3) return 0;
+  double sum = 0;
+  std::vector<Eigen::Vector2d> points(n);
+  const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
+  for (std::size_t d = 0; d < directions; ++d) {
+    const double z = 1 - (2 * double(d) + 1) / double(directions), r = std::sqrt(1 - z * z);
+    const Eigen::Vector3d g(r * std::cos(golden * double(d)), r * std::sin(golden * double(d)), z);
+    const Eigen::Vector3d u = g.unitOrthogonal(), w = g.cross(u);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d p(vertices[3 * i], vertices[3 * i + 1], vertices[3 * i + 2]);
+      points[i] = {p.dot(u), p.dot(w)};
+    }
+    sum += convex_hull_area(points);
+  }
+  return sum / double(directions);
+}
+
+Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& in,
+                                      double silhouette_area) {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero(), mean_centre = Eigen::Vector3d::Zero(),
                   mean_direction = Eigen::Vector3d::Zero();
@@ -39,7 +86,14 @@ Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& 
     rays.emplace_back(W.translation(), d);
   }
   mean_centre /= double(rays.size());
-  const Eigen::Vector3d fallback = mean_centre + kFallbackDepth * mean_direction.normalized();
+  double depth = kFallbackDepth;
+  const auto largest = std::max_element(in.mask_pixels.begin(), in.mask_pixels.end());
+  if (silhouette_area > 0 && largest != in.mask_pixels.end() && *largest > 0) {
+    const hit::Camera& cam =
+        b.frames[in.frames[std::size_t(largest - in.mask_pixels.begin())]].camera;
+    depth = std::sqrt(cam.fx * cam.fy * silhouette_area / double(*largest));
+  }
+  const Eigen::Vector3d fallback = mean_centre + depth * mean_direction.normalized();
   // A's smallest eigenvalue is about n sin^2 of the rays' angular spread.
   const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(A).eigenvalues()[0];
   if (!(smallest > double(rays.size()) * std::pow(std::sin(kMinRaySpread), 2) / 2)) return fallback;
@@ -49,23 +103,56 @@ Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& 
   return p;
 }
 
-std::vector<SegmentStart> static_starts(const hit::Bundle& b, const SegmentInput& in,
-                                        const Eigen::Vector3d& object_centre, double scale,
-                                        std::size_t count) {
-  const Eigen::Vector3d at = triangulate_mask_rays(b, in);
-  std::vector<SegmentStart> out;
-  for (std::size_t i = 0; i < count; ++i) {
-    SegmentStart s;
-    s.T_frame_from_object.linear() =
-        Eigen::AngleAxisd(2 * std::numbers::pi * double(i) / double(count),
-                          Eigen::Vector3d::UnitZ())
-            .toRotationMatrix();
-    s.T_frame_from_object.translation() =
-        at - s.T_frame_from_object.linear() * (scale * object_centre);
-    s.scale = scale;
-    s.source = "yaw " + std::to_string(i);
-    out.push_back(s);
+std::vector<RestingOrientation> resting_orientations(const hit::Bundle& b,
+                                                     std::span<const float> vertices,
+                                                     std::span<const std::uint32_t> faces,
+                                                     StaticStarts mode, double min_probability,
+                                                     std::size_t max_poses) {
+  const auto up_array = hit::world_up_or_z(b);
+  const Eigen::Vector3d up(up_array[0], up_array[1], up_array[2]);
+  const auto standing = [&](const Eigen::Vector3d& down, double p, std::string name) {
+    return RestingOrientation{
+        Eigen::Quaterniond::FromTwoVectors(down.normalized(), -up).toRotationMatrix(), p,
+        std::move(name)};
+  };
+  if (mode == StaticStarts::Paper) return {standing(-Eigen::Vector3d::UnitZ(), 1, "z up")};
+  if (b.object.up) {
+    const auto& u = *b.object.up;
+    return {standing(-Eigen::Vector3d(u[0], u[1], u[2]), 1, "object.up")};
   }
+  std::vector<RestingOrientation> out;
+  for (const RestingPose& p : resting_poses(vertices, faces)) {
+    if (out.size() == max_poses) break;
+    if (!out.empty() && p.probability < min_probability) continue;
+    char name[80];
+    std::snprintf(name, sizeof name, "resting face %zu (stability %.3f, p %.2f)", out.size(),
+                  p.stability, p.probability);
+    out.push_back(standing(p.down, p.probability, name));
+  }
+  return out;
+}
+
+std::vector<SegmentStart> static_starts(const hit::Bundle& b, const SegmentInput& in,
+                                        const std::vector<RestingOrientation>& orientations,
+                                        const Eigen::Vector3d& object_centre, double scale,
+                                        std::size_t yaws, double silhouette_area) {
+  const Eigen::Vector3d at = triangulate_mask_rays(b, in, silhouette_area);
+  const auto up_array = hit::world_up_or_z(b);
+  const Eigen::Vector3d up(up_array[0], up_array[1], up_array[2]);
+  std::vector<SegmentStart> out;
+  for (std::size_t r = 0; r < orientations.size(); ++r)
+    for (std::size_t i = 0; i < yaws; ++i) {
+      const RestingOrientation& o = orientations[r];
+      SegmentStart s;
+      s.preference = -int(r);
+      s.T_frame_from_object.linear() =
+          Eigen::AngleAxisd(2 * std::numbers::pi * double(i) / double(yaws), up) * o.rotation;
+      s.T_frame_from_object.translation() =
+          at - s.T_frame_from_object.linear() * (scale * object_centre);
+      s.scale = scale;
+      s.source = o.name + ", yaw " + std::to_string(i);
+      out.push_back(s);
+    }
   return out;
 }
 
@@ -83,11 +170,12 @@ Eigen::Vector3d palm_centre(const SegmentInput& in) {
 
 std::vector<SegmentStart> stable_starts(const GraspPriors* priors, const std::string& category,
                                         const std::string& hand, const SegmentInput& in,
-                                        const Eigen::Vector3d& object_centre, double scale) {
+                                        const Eigen::Vector3d& object_centre, double scale,
+                                        std::size_t spread) {
   std::optional<std::vector<GraspPrior>> found;
   if (priors) found = find_grasp_priors(*priors, category, hand);
   const std::vector<GraspPrior> poses =
-      found ? *found : fallback_grasps(scale * object_centre, palm_centre(in));
+      found ? *found : fallback_grasps(scale * object_centre, palm_centre(in), spread);
   std::vector<SegmentStart> out;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     SegmentStart s;

@@ -3,6 +3,8 @@
 // that carries a solved segment's pose into the next (SPEC.md "Propagation").
 #include <Eigen/Geometry>
 #include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "cop/grasp_priors_file.h"
@@ -12,26 +14,60 @@
 
 namespace copvk::cop {
 
-// Where the rays through the static frames' mask centroids meet (least squares, world frame);
-// 0.5 m along the mean ray from the mean camera centre when they are too close to parallel
-// (under 2 degrees apart) or meet behind a camera.
-Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& bundle, const SegmentInput& input);
+// The mean area of the object's silhouette over view directions (the convex hull's projection
+// onto 64 planes), in the mesh's units squared.
+double mean_silhouette_area(std::span<const float> vertices);
 
-// Static: the object upright (its z axis along the world's) at `count` yaws 2 pi i / count,
-// its centre at the triangulated point.
+// Where the rays through the static frames' mask centroids meet (least squares, world frame).
+// When they are too close to parallel (under 2 degrees apart) or meet behind a camera: along
+// the mean ray from the mean camera centre, at the depth where an object of `silhouette_area`
+// (m^2; mean_silhouette_area) covers as many pixels as the largest of the masks, or 0.5 m
+// (SPEC.md) where silhouette_area is 0.
+Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& bundle, const SegmentInput& input,
+                                      double silhouette_area = 0);
+
+// How static segments start: the object on each of its likely resting faces (from the mesh,
+// whatever its frame), its depth from the masks' size where the rays do not triangulate; or
+// SPEC.md's way: upright with its z axis along the world's (which assumes a z-up mesh), 0.5 m
+// away where the rays do not triangulate.
+enum class StaticStarts { Resting, Paper };
+
+// An orientation R_world_from_object the object may rest in, up to a turn about the world's up.
+struct RestingOrientation {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  double probability = 1;  // quasi-static (optim/resting_poses.h); 1 where declared
+  std::string name;        // "resting face 0 (p 0.41)", "object.up", "z up"
+};
+
+// The orientations static segments start from, most likely first. Resting: the face
+// object.up declares where the bundle has it, else the mesh's most stable resting poses of
+// probability at least `min_probability` (at most `max_poses`; the most stable always; a slim
+// bottle dropped at random stands upright 1 % of the time), each turned so that
+// its face lies on a plane normal to the world's up. Paper: the mesh's z axis along world up.
+std::vector<RestingOrientation> resting_orientations(const hit::Bundle& bundle,
+                                                     std::span<const float> vertices,
+                                                     std::span<const std::uint32_t> faces,
+                                                     StaticStarts mode,
+                                                     double min_probability = 0.005,
+                                                     std::size_t max_poses = 4);
+
+// Static: each orientation at `yaws` turns 2 pi i / yaws about the world's up, the object's
+// centre at the triangulated point (triangulate_mask_rays with `silhouette_area`).
 std::vector<SegmentStart> static_starts(const hit::Bundle& bundle, const SegmentInput& input,
+                                        const std::vector<RestingOrientation>& orientations,
                                         const Eigen::Vector3d& object_centre, double scale,
-                                        std::size_t count = 10);
+                                        std::size_t yaws, double silhouette_area = 0);
 
 // The centre of the hand's palm regions (those after the fingertips) in the hand frame, mean
 // over the segment's frames.
 Eigen::Vector3d palm_centre(const SegmentInput& input);
 
-// Stable grasps: the priors for (category, hand) where `priors` has them, else rotations
-// spread over SO(3) with the object's centre at the palm centre.
+// Stable grasps: the priors for (category, hand) where `priors` has them, else `spread`
+// rotations spread over SO(3) with the object's centre at the palm centre.
 std::vector<SegmentStart> stable_starts(const GraspPriors* priors, const std::string& category,
                                         const std::string& hand, const SegmentInput& input,
-                                        const Eigen::Vector3d& object_centre, double scale);
+                                        const Eigen::Vector3d& object_centre, double scale,
+                                        std::size_t spread);
 
 // Unstable contact: the identity T_hand_from_object.
 std::vector<SegmentStart> unstable_starts(double scale);

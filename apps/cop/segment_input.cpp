@@ -108,6 +108,7 @@ SegmentInput segment_input(const hit::Bundle& b, const hit::Segment& s, std::siz
     in.frames.push_back(i);
     in.camera_from_frame.push_back(*camera_from_segment_frame(b, s, i));
     in.mask_centroids.push_back(crop->centroid);
+    in.mask_pixels.push_back(crop->pixels);
     in.energies.T_camera_from_frame.push_back(row_major(in.camera_from_frame.back()));
     in.energies.crop_intrinsics.push_back(crop->intrinsics);
     in.energies.labels.insert(in.energies.labels.end(), crop->labels.begin(), crop->labels.end());

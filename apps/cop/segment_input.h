@@ -16,6 +16,7 @@ struct SegmentInput {
   std::vector<std::size_t> frames;                   // T bundle frame indices, increasing
   std::vector<Eigen::Isometry3d> camera_from_frame;  // T
   std::vector<Eigen::Vector2d> mask_centroids;       // T, image pixels
+  std::vector<std::size_t> mask_pixels;              // T, the object mask's area
   SegmentFrames energies;                            // for SegmentEnergies::set_segment
 };
 

@@ -16,7 +16,8 @@ void add_synth_command(CLI::App& app) {
       "truth (docs/synthetic.md)");
   struct Args {
     synth::SynthOptions options;
-    std::string output, object, timeline, timeline_from, noise = "default", hand, device;
+    std::string output, object, timeline, timeline_from,
+        noise = "default", hand, device, object_frame = "as-given", world_up = "z", mesh_up = "z";
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("-o,--output", a->output, "Bundle directory to create (new or empty)")
@@ -40,6 +41,11 @@ void add_synth_command(CLI::App& app) {
   cmd->add_option("--scale", a->options.image_scale,
                   "Render at this fraction of the camera's resolution (quick experiments)");
   cmd->add_option("--hand", a->hand, "left or right: the hand of grasps the timeline leaves open");
+  cmd->add_option("--mesh-up", a->mesh_up, "x, y or z: the axis of --object that points up");
+  cmd->add_option("--object-frame", a->object_frame,
+                  "as-given, or random: the mesh written in a random frame, the truth with it");
+  cmd->add_option("--world-up", a->world_up,
+                  "z, or random: the world turned at random, world.up saying where up went");
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
   cmd->callback([a] {
     synth::SynthOptions o = a->options;
@@ -53,6 +59,15 @@ void add_synth_command(CLI::App& app) {
         fail_input("--hand \"" + a->hand + "\": expected left or right");
       o.hand = a->hand == "left" ? HandSide::Left : HandSide::Right;
     }
+    if (a->object_frame != "as-given" && a->object_frame != "random")
+      fail_input("--object-frame \"" + a->object_frame + "\": expected as-given or random");
+    if (a->mesh_up != "x" && a->mesh_up != "y" && a->mesh_up != "z")
+      fail_input("--mesh-up \"" + a->mesh_up + "\": expected x, y or z");
+    o.mesh_up = Eigen::Vector3d::Unit(a->mesh_up[0] - 'x');
+    if (a->world_up != "z" && a->world_up != "random")
+      fail_input("--world-up \"" + a->world_up + "\": expected z or random");
+    o.random_object_frame = a->object_frame == "random";
+    o.random_world_up = a->world_up == "random";
     ContextOptions context_options;
     context_options.device = a->device;
     Context context(context_options);

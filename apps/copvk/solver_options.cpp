@@ -21,6 +21,10 @@ T parse_choice(const std::string& option, const std::string& text,
 
 cop::CopSettings SolverOptions::parsed() const {
   cop::CopSettings s = settings;
+  if (paper_energies) {
+    s.lambda_phys_unstable.reset();
+    s.pull_reach_unstable = 0;
+  }
   s.select = parse_choice<cop::Select>("--select", select,
                                        {{"iou", cop::Select::Iou}, {"mask", cop::Select::Mask}});
   s.order = parse_choice<cop::Order>(
@@ -33,6 +37,9 @@ cop::CopSettings SolverOptions::parsed() const {
       {{"fit", cop::UnseenHand::Fit}, {"interpolate", cop::UnseenHand::Interpolate}});
   s.tracked_start =
       parse_choice<bool>("--tracked-start", tracked_start, {{"on", true}, {"off", false}});
+  s.static_starts = parse_choice<cop::StaticStarts>(
+      "--static-starts", static_starts,
+      {{"resting", cop::StaticStarts::Resting}, {"paper", cop::StaticStarts::Paper}});
   s.scale = parse_choice<cop::ScaleMode>("--scale", scale,
                                          {{"auto", cop::ScaleMode::Auto},
                                           {"optimise", cop::ScaleMode::Optimise},
@@ -47,13 +54,18 @@ nlohmann::json SolverOptions::to_json() const {
           {"frames", s.frames},
           {"lambda_sg", s.lambda_sg},
           {"lambda_phys", s.lambda_phys},
-          {"lambda_phys_unstable", s.lambda_phys_unstable.value_or(s.lambda_phys)},
+          {"lambda_phys_unstable", parsed().lambda_phys_unstable.value_or(s.lambda_phys)},
+          {"paper_energies", paper_energies},
           {"lambda_smooth", s.lambda_smooth},
+          {"pull_reach_unstable", s.pull_reach_unstable},
           {"select", select},
           {"order", order},
           {"into_unstable", into_unstable},
           {"unseen_hand", unseen_hand},
           {"tracked_start", tracked_start},
+          {"static_starts", static_starts},
+          {"static_yaws", s.static_yaws},
+          {"starts", s.spread_starts},
           {"mask_fit_iters", s.mask_fit_iterations},
           {"unstable_sg", s.unstable_sg},
           {"scale", scale},
@@ -78,7 +90,15 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
   cmd.add_option("--lambda-phys", s.lambda_phys, "Weight on E_push and E_pull (times 0.1)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-phys-unstable", s.lambda_phys_unstable,
-                 "Weight on E_push and E_pull in unstable segments (default: --lambda-phys)")
+                 "Weight on E_push and E_pull in unstable segments (default 0; "
+                 "--paper-energies: --lambda-phys)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_flag("--paper-energies", o.paper_energies,
+               "SPEC.md's energies everywhere: E_push and E_pull at --lambda-phys in unstable "
+               "segments too, E_pull without a reach (overrides --lambda-phys-unstable)");
+  cmd.add_option("--pull-reach-unstable", s.pull_reach_unstable,
+                 "In unstable segments, fingertips farther than this off the object (metres) "
+                 "are not pulled onto it (0: no limit, SPEC.md's E_pull)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-smooth", s.lambda_smooth,
                  "HOMan's weight on the object's temporal smoothness (per m^2)")
@@ -94,6 +114,15 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
   cmd.add_option("--tracked-start", o.tracked_start,
                  "A stable grasp also starts from the static pose beyond its unstable "
                  "neighbour, followed by the masks (on) or not (off)");
+  cmd.add_option("--static-starts", o.static_starts,
+                 "Static segments start on the mesh's likely resting faces, depth from the masks' "
+                 "size (resting), or with its z axis up, 0.5 m off (paper; SPEC.md)");
+  cmd.add_option("--static-yaws", s.static_yaws,
+                 "Turns about the world's up per resting orientation of a static start")
+      ->check(CLI::Range(1, 64));
+  cmd.add_option("--starts", s.spread_starts,
+                 "Stable grasps without priors: rotations spread over SO(3) about the palm")
+      ->check(CLI::Range(1, 512));
   cmd.add_option("--mask-fit-iters", s.mask_fit_iterations,
                  "Adam steps per frame fitted to its mask alone")
       ->check(CLI::Range(0, 100000));

@@ -10,8 +10,9 @@ namespace copvk::cli {
 
 struct SolverOptions {
   cop::CopSettings settings;
+  bool paper_energies = false;  // SPEC.md's weights and terms in every segment type
   std::string select = "iou", order = "circle", scale = "auto", into_unstable = "rest",
-              unseen_hand = "fit", tracked_start = "on";
+              unseen_hand = "fit", tracked_start = "on", static_starts = "resting";
 
   // `settings` with the named choices parsed (a clear error names the option and the choices).
   cop::CopSettings parsed() const;

@@ -33,10 +33,12 @@ struct Symmetry {
 struct ObjectInfo {
   std::filesystem::path mesh;
   std::string category;
-  std::string units;           // m, cm or mm
-  double metres_per_unit = 1;  // 1, 0.01 or 0.001
+  std::string units;               // m, cm or mm
+  double metres_per_unit = 1;      // 1, 0.01 or 0.001
   std::optional<double> diameter;  // mesh units, as BOP's models_info.json gives it
   Symmetry symmetry;
+  // Unit, mesh frame: the direction that points up when the object stands as it usually rests.
+  std::optional<std::array<double, 3>> up;
 };
 
 struct HandTopology {
@@ -94,8 +96,13 @@ struct Bundle {
   std::vector<Frame> frames;
   std::vector<Segment> segments;
   std::optional<GroundTruth> ground_truth;
+  // Unit, world frame: against gravity. Absent: not declared (copvk then assumes +z).
+  std::optional<std::array<double, 3>> world_up;
   std::vector<std::string> warnings;
 };
+
+// The bundle's world up, or +z where it declares none.
+std::array<double, 3> world_up_or_z(const Bundle& bundle);
 
 // Reads DIR/hit.json (or the given .json file) and everything it names, checking all of it.
 // Throws copvk::Error (InvalidInput) listing every problem found, each naming the file, the

@@ -29,6 +29,7 @@ std::optional<FrameCrop> frame_crop(const Bundle& bundle, std::size_t i, int siz
         ++n;
       }
   out.centroid /= double(n);
+  out.pixels = n;
   return out;
 }
 

@@ -18,6 +18,7 @@ struct FrameCrop {
   // The object mask's centroid in the full image, continuous pixel coordinates (OpenCV: pixel
   // centres at integers).
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  std::size_t pixels = 0;  // of the object mask, in the full image
 };
 
 // Reads frame i's masks; nullopt where the object mask is empty.

@@ -27,6 +27,10 @@ const char* segment_type_name(SegmentType type) {
   return "?";
 }
 
+std::array<double, 3> world_up_or_z(const Bundle& bundle) {
+  return bundle.world_up.value_or(std::array<double, 3>{0, 0, 1});
+}
+
 namespace {
 
 constexpr int kFormatVersion = 1;
@@ -44,10 +48,10 @@ class Loader {
       fail_input(json_file_.string() + ": expected a JSON object, got " + describe(doc));
     read_version(doc);
     problems.throw_if_any("invalid HIT bundle " + bundle.directory.string());
-    f.unknown_members(
-        doc, "",
-        {"copvk_hit", "name", "object", "camera", "hands", "frames", "segments", "ground_truth"},
-        bundle.warnings);
+    f.unknown_members(doc, "",
+                      {"copvk_hit", "name", "object", "camera", "hands", "frames", "segments",
+                       "ground_truth", "world"},
+                      bundle.warnings);
     if (auto name = f.string(doc, "name", "")) bundle.name = *name;
     read_object(doc);
     if (const json* camera = f.member(doc, "camera", "", true))
@@ -57,6 +61,7 @@ class Loader {
     read_hands(doc);
     read_segments(doc);
     read_ground_truth(doc);
+    read_world(doc);
     problems.throw_if_any("invalid HIT bundle " + bundle.directory.string());
     return std::move(bundle);
   }
@@ -115,7 +120,8 @@ class Loader {
       f.problem("object", "expected an object, got " + describe(*object));
       return;
     }
-    f.unknown_members(*object, "object", {"mesh", "category", "mesh_units", "diameter", "symmetry"},
+    f.unknown_members(*object, "object",
+                      {"mesh", "category", "mesh_units", "diameter", "symmetry", "up"},
                       bundle.warnings);
     ObjectInfo& o = bundle.object;
     if (auto mesh = named_file(*object, "mesh", "object", true)) {
@@ -148,6 +154,40 @@ class Loader {
     }
     if (const json* symmetry = f.member(*object, "symmetry", "object", false))
       read_symmetry(*symmetry);
+    if (const json* up = f.member(*object, "up", "object", false))
+      o.up = direction(*up, "object.up");
+  }
+
+  // A non-zero 3-vector, normalised.
+  std::optional<std::array<double, 3>> direction(const json& value, const std::string& at) {
+    const auto v = f.numbers(value, 3, at);
+    if (!v) return std::nullopt;
+    const double n = std::hypot((*v)[0], (*v)[1], (*v)[2]);
+    if (!(n > 0 && std::isfinite(n))) {
+      f.problem(at, "expected a non-zero direction [x, y, z]");
+      return std::nullopt;
+    }
+    return std::array<double, 3>{(*v)[0] / n, (*v)[1] / n, (*v)[2] / n};
+  }
+
+  void read_world(const json& doc) {
+    const json* world = f.member(doc, "world", "", false);
+    if (world) {
+      if (!world->is_object()) {
+        f.problem("world", "expected an object, got " + describe(*world));
+        return;
+      }
+      f.unknown_members(*world, "world", {"up"}, bundle.warnings);
+      if (const json* up = f.member(*world, "up", "world", false))
+        bundle.world_up = direction(*up, "world.up");
+    }
+    const bool has_static =
+        std::any_of(bundle.segments.begin(), bundle.segments.end(),
+                    [](const Segment& s) { return s.type == SegmentType::Static; });
+    if (!bundle.world_up && has_static)
+      bundle.warnings.push_back(json_file_.string() +
+                                ": world.up is not declared; static segments assume the world's "
+                                "+z axis points up");
   }
 
   void read_symmetry(const json& s) {

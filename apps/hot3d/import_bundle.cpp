@@ -212,9 +212,12 @@ ImportReport import_hot3d_sample(const Context& context, const ImportOptions& o,
   json object_json = {{"mesh", "object.obj"}, {"category", object.model.name}, {"mesh_units", "m"}};
   if (object.model.diameter) object_json["diameter"] = *object.model.diameter;
   if (!object.model.symmetry.empty()) object_json["symmetry"] = object.model.symmetry;
+  // Quest 3 recordings' world has y up (the sample's resting objects stand on their y axes,
+  // within 6 degrees of the world's); Aria's has z up.
   const json doc = {
-      {"copvk_hit", 1},
+      {"copvk_hit", 1.1},
       {"name", "hot3d_" + sample.directory.filename().string() + "_" + object.model.name},
+      {"world", {{"up", {0, 1, 0}}}},
       {"object", object_json},
       {"camera", synth::camera_json(camera)},
       {"hands", hands_json},

@@ -35,7 +35,16 @@ constexpr double kMinHandPixels = 50;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Random streams, one per purpose, so that one part's draws never shift another's.
-enum Stream : std::uint64_t { kTimeline = 1, kStory, kHands, kMasks, kCameras, kInstance, kSide };
+enum Stream : std::uint64_t {
+  kTimeline = 1,
+  kStory,
+  kHands,
+  kMasks,
+  kCameras,
+  kInstance,
+  kSide,
+  kFrames
+};
 
 json matrix_json(const Pose& p) {
   json m = json::array();
@@ -56,13 +65,34 @@ double metres_per_unit(const std::string& units) {
   fail_input("synth: --mesh-units \"" + units + "\": expected m, cm or mm");
 }
 
+// A rotation uniform over SO(3) (a normalised Gaussian quaternion).
+Eigen::Matrix3d uniform_rotation(Random& random) {
+  Eigen::Quaterniond q(random.normal(), random.normal(), random.normal(), random.normal());
+  return q.normalized().toRotationMatrix();
+}
+
+io::TriangleMesh turned(io::TriangleMesh mesh, const Eigen::Matrix3d& R) {
+  for (std::size_t i = 0; i + 2 < mesh.vertices.size(); i += 3) {
+    const Eigen::Vector3d p =
+        R * Eigen::Vector3d(mesh.vertices[i], mesh.vertices[i + 1], mesh.vertices[i + 2]);
+    for (int c = 0; c < 3; ++c) mesh.vertices[i + c] = float(p[c]);
+  }
+  return mesh;
+}
+
+// The rotation that stands the given mesh up: its mesh_up axis onto z.
+Eigen::Matrix3d standing(const SynthOptions& o) {
+  return Eigen::Quaterniond::FromTwoVectors(o.mesh_up.normalized(), Eigen::Vector3d::UnitZ())
+      .toRotationMatrix();
+}
+
 io::TriangleMesh template_mesh(const SynthOptions& o) {
   if (!o.object_mesh) return generated_object(o.category);
   io::TriangleMesh mesh = io::load_mesh(*o.object_mesh);
   if (mesh.face_count() == 0) fail_input(o.object_mesh->string() + ": the mesh has no triangles");
   const double scale = metres_per_unit(o.mesh_units);
   for (float& v : mesh.vertices) v = float(v * scale);
-  return mesh;
+  return turned(mesh, standing(o));
 }
 
 std::vector<PlannedSegment> planned_timeline(const SynthOptions& o, Random& random,
@@ -155,18 +185,24 @@ std::vector<PlannedSegment> contact_aligned(std::vector<PlannedSegment> segments
 }
 
 // object.symmetry (BOP style, metres) for a template that turns onto itself about its vertical
-// axis, else null: a continuous axis, or the half turn.
-json object_symmetry(const io::TriangleMesh& mesh) {
+// axis, else null: a continuous axis, or the half turn; in the frame the mesh is written in,
+// R x the template's.
+json object_symmetry(const io::TriangleMesh& mesh, const Eigen::Matrix3d& R) {
   const std::vector<double> vertices(mesh.vertices.begin(), mesh.vertices.end());
   const DetectedSymmetry s = detect_vertical_symmetry(vertices, mesh.faces);
   const Eigen::Vector3d& c = s.axis_point;
+  const Eigen::Vector3d axis = R.col(2), offset = R * c;
+  Pose half_turn = rotation_about(c, Eigen::Vector3d::UnitZ(), std::numbers::pi);
+  Pose to = Pose::Identity();
+  to.linear() = R;
+  half_turn = to * half_turn * to.inverse();
   switch (s.kind) {
     case VerticalSymmetry::Continuous:
       return {{"symmetries_continuous",
-               json::array({{{"axis", {0, 0, 1}}, {"offset", {c.x(), c.y(), c.z()}}}})}};
+               json::array({{{"axis", {axis.x(), axis.y(), axis.z()}},
+                             {"offset", {offset.x(), offset.y(), offset.z()}}}})}};
     case VerticalSymmetry::HalfTurn:
-      return {{"symmetries_discrete",
-               json::array({{-1, 0, 0, 2 * c.x(), 0, -1, 0, 2 * c.y(), 0, 0, 1, 0, 0, 0, 0, 1}})}};
+      return {{"symmetries_discrete", json::array({matrix_json(half_turn)})}};
     case VerticalSymmetry::None:
       break;
   }
@@ -181,7 +217,15 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   Random timeline_random = root.fork(kTimeline), story_random = root.fork(kStory),
          hand_random = root.fork(kHands), mask_random = root.fork(kMasks),
          camera_random = root.fork(kCameras), instance_random = root.fork(kInstance),
-         side_random = root.fork(kSide);
+         side_random = root.fork(kSide), frame_random = root.fork(kFrames);
+  // The written mesh is object_frame x the template; the written world is world x the story's.
+  const Eigen::Matrix3d object_frame = o.random_object_frame
+                                           ? uniform_rotation(frame_random)
+                                           : Eigen::Matrix3d(standing(o).transpose());
+  Pose world = Pose::Identity();
+  if (o.random_world_up) world.linear() = uniform_rotation(frame_random);
+  Pose object_from_written = Pose::Identity();
+  object_from_written.linear() = object_frame.transpose();
   const NoiseSettings noise = noise_settings(o.noise);
   const CameraModel camera = scaled(camera_model(o.camera), o.image_scale);
   const io::TriangleMesh templ = template_mesh(o);
@@ -263,10 +307,10 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
     const Pose camera_estimate =
         perturbed(truth.T_world_from_camera, camera_t.next(camera_random).data(),
                   camera_r.next(camera_random).data());
-    append_matrix(gt_T_world_from_object, truth.T_world_from_object);
-    append_matrix(gt_T_world_from_camera, truth.T_world_from_camera);
+    append_matrix(gt_T_world_from_object, world * truth.T_world_from_object * object_from_written);
+    append_matrix(gt_T_world_from_camera, world * truth.T_world_from_camera);
     record["frame"] = t;
-    record["T_world_from_camera"] = matrix_json(camera_estimate);
+    record["T_world_from_camera"] = matrix_json(world * camera_estimate);
     frames.push_back(record);
   }
 
@@ -302,8 +346,8 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   }
 
   const fs::path dir = out.path();
-  io::write_obj(dir / "object.obj", templ);
-  if (mismatch) io::write_obj(dir / "instance.obj", instance);
+  io::write_obj(dir / "object.obj", turned(templ, object_frame));
+  if (mismatch) io::write_obj(dir / "instance.obj", turned(instance, object_frame));
   json hands = json::object(), gt_hands = json::object();
   for (int s = 0; s < 2; ++s) {
     const std::string side = s == 0 ? "left" : "right";
@@ -339,15 +383,17 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
                        {"hands", gt_hands}};
   if (mismatch) ground_truth["object_mesh"] = "instance.obj";
   const std::string& category = o.category;
-  json doc = {{"copvk_hit", 1},
+  const Eigen::Vector3d up = world.linear().col(2);
+  json doc = {{"copvk_hit", 1.1},
               {"name", "synth_" + category + "_seed" + std::to_string(o.seed)},
+              {"world", {{"up", {up.x(), up.y(), up.z()}}}},
               {"object", {{"mesh", "object.obj"}, {"category", category}, {"mesh_units", "m"}}},
               {"camera", camera_json(camera)},
               {"hands", hands},
               {"frames", frames},
               {"segments", segments},
               {"ground_truth", ground_truth}};
-  if (json symmetry = object_symmetry(templ); !symmetry.is_null())
+  if (json symmetry = object_symmetry(templ, object_frame); !symmetry.is_null())
     doc["object"]["symmetry"] = symmetry;
   io::write_text_file_atomic(dir / "hit.json", doc.dump(1) + "\n");
   const NoiseSettings& n = noise;
@@ -358,6 +404,9 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
                    {"camera", o.camera},
                    {"main_hand", side_name(main_side)},
                    {"noise", noise_level_name(o.noise)},
+                   {"object_frame", o.random_object_frame ? "random" : "as-given"},
+                   {"mesh_up", {o.mesh_up.x(), o.mesh_up.y(), o.mesh_up.z()}},
+                   {"world_up", o.random_world_up ? "random" : "z"},
                    {"noise_settings",
                     {{"wrist_m", n.wrist_m},
                      {"wrist_deg", n.wrist_deg},

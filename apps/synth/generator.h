@@ -1,6 +1,7 @@
 #pragma once
 // `copvk synth`: a complete HIT bundle (docs/format.md) of a generated hand interaction
 // timeline with exact ground truth (docs/synthetic.md).
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -18,6 +19,9 @@ struct SynthOptions {
   std::uint64_t seed = 1;
   std::optional<std::filesystem::path> object_mesh;  // else the generated object of `category`
   std::string mesh_units = "m";                      // of object_mesh
+  // The axis of object_mesh that points up when it stands (HOT3D's meshes: y); the bundle
+  // keeps the mesh in its own frame.
+  Eigen::Vector3d mesh_up = Eigen::Vector3d::UnitZ();
   std::string category = "mug";
   std::optional<std::string> timeline;                 // parse_timeline_spec's syntax
   std::optional<std::filesystem::path> timeline_from;  // a published timeline file to sample
@@ -27,6 +31,11 @@ struct SynthOptions {
   std::string camera = "epic";
   double image_scale = 1;        // render at this fraction of the camera's resolution, (0, 1]
   std::optional<HandSide> hand;  // the hand of grasps a timeline does not assign
+  // The mesh written in a uniformly random frame (the truth turned with it) instead of z up.
+  bool random_object_frame = false;
+  // The world turned by a uniformly random rotation (cameras and truth with it; world.up says
+  // where up went) instead of z up.
+  bool random_world_up = false;
 };
 
 struct SynthSummary {

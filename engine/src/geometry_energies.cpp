@@ -22,8 +22,9 @@ struct GeometryParams {
   std::uint32_t n_inits, n_frames, n_vertices, n_contacts, n_fingertips;
   float sg_scale, push_weight, pull_weight;
   std::uint32_t n_fingertip_contacts, n_clusters, frame;
+  float pull_reach;
 };
-static_assert(sizeof(GeometryParams) == 44);
+static_assert(sizeof(GeometryParams) == 48);
 
 constexpr std::uint32_t kGroup = 64;        // local_size_x of the geometry shaders
 constexpr std::uint32_t kPoseTexels = 4;    // POSE_TEXELS
@@ -204,6 +205,8 @@ struct GeometryEnergies::Impl {
     for (float w : {terms.stable_grasp_weight, terms.physical_weight})
       if (!(std::isfinite(w) && w >= 0))
         fail_input("geometry energies: term weights must be finite numbers >= 0");
+    if (!(terms.pull_reach > 0))
+      fail_input("geometry energies: E_pull's reach must be > 0 (infinity: no limit)");
 
     GeometryResult out;
     out.stable_grasp.assign(K, 0.0);
@@ -239,7 +242,8 @@ struct GeometryEnergies::Impl {
                      kPhysicalWeight * terms.physical_weight,
                      hand.region_offsets[R],
                      static_cast<std::uint32_t>(clusters.offsets.size() - 1),
-                     0};
+                     0,
+                     terms.pull_reach};
 
     const Buffer& pose_buf = buffer("poses", kt_n * kPoseTexels * 16, MemoryUse::Upload);
     float* pb = pose_buf.as<float>();

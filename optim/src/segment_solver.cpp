@@ -9,6 +9,8 @@
 namespace copvk {
 namespace {
 
+constexpr std::size_t kPruneShare = 4;  // each pruning keeps a quarter of the starts
+
 struct Running {
   PoseParameters params;
   Adam adam;
@@ -79,7 +81,14 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     for (std::size_t k = 0; k < runs.size(); ++k)
       if (!runs[k].diverged && !runs[k].dropped) active.push_back(k);
     if (active.empty()) break;
-    if (step == settings.prune_after && settings.keep > 0 && active.size() > settings.keep) {
+    const bool prune =
+        settings.keep > 0 && active.size() > settings.keep &&
+        (settings.prune_after == 0 ? step == 0 : step > 0 && step % settings.prune_after == 0);
+    if (prune) {
+      const std::size_t survivors =
+          settings.prune_after == 0
+              ? settings.keep
+              : std::max(settings.keep, (active.size() + kPruneShare - 1) / kPruneShare);
       batch(runs, active, poses, scales);
       const std::vector<double> ious = E.ious(poses, scales);
       std::vector<std::pair<double, std::size_t>> ranked;
@@ -91,7 +100,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
       std::sort(ranked.begin(), ranked.end());
       active.clear();
       for (std::size_t r = 0; r < ranked.size(); ++r) {
-        if (r < settings.keep)
+        if (r < survivors)
           active.push_back(ranked[r].second);
         else
           runs[ranked[r].second].dropped = true;
@@ -137,6 +146,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
   for (std::size_t k = 0; k < runs.size(); ++k) {
     SolvedStart s;
     s.source = starts[k].source;
+    s.preference = starts[k].preference;
     for (std::uint32_t t = 0; t < T; ++t) s.poses.push_back(runs[k].params.pose(t));
     s.scale = runs[k].params.scale();
     s.mask = e.mask[k];

@@ -217,7 +217,7 @@ for m, v in bench["methods"].items():
         assert c["best_add10_percent"] >= c["chosen_add10_percent"], (m, t, c)
 md = (out / "hitbench.md").read_text()
 for needle in ("Table 2", "Table 4", "Table 5", "Wall time per segment", "| homan |",
-               "lambda_phys 1 (in unstable segments 1)", "static poses into unstable segments at rest",
+               "lambda_phys 1 (in unstable segments 0)", "static poses into unstable segments at rest",
                "The choice against the optimisation"):
     assert needle in md, needle
 PY

@@ -117,7 +117,8 @@ GeometryValue geometry_energies(const GeometryScene& s) {
         }
         if (!std::isfinite(best)) continue;  // empty region: adds 0
         const double w = 0.1 * lambda / double(R);
-        out.pull[k] += w * best;
+        out.pull[k] += w * std::min(best, s.pull_reach);
+        if (!(best < s.pull_reach)) continue;  // not pulled: no gradient
         const std::size_t i = vertex(k, t, best_v);
         add(out.grad_pull, i, at(s.posed_normals, i), -w * sgn(best_q));
         add(out.grad_pull_normals, i, best_arm, w * sgn(best_q));

@@ -2,6 +2,7 @@
 // Double-precision brute-force reference of E_SG, E_push and E_pull (SPEC.md "Energies per
 // frame"), straight from the definitions: E_SG over all T x T frame pairs, nearest neighbours by
 // full sorts. The test oracle for the GPU, nothing else.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct GeometryScene {
   std::vector<std::uint32_t> region_offsets;
   std::uint32_t fingertip_regions = 5;
   std::vector<double> frame_weights;  // T
+  double pull_reach = INFINITY;       // E_pull counts min(d, reach) per fingertip region
   std::size_t contact_count() const { return region_offsets.empty() ? 0 : region_offsets.back(); }
 };
 

@@ -31,8 +31,9 @@ HitFixture::HitFixture(const fs::path& d) : dir(d) {
   std::ofstream(dir / "hand_topology.json") << hand.dump();
 
   std::vector<double> vertices, hand_T, gt;
-  doc = {{"copvk_hit", 1},
+  doc = {{"copvk_hit", 1.1},
          {"name", "fixture"},
+         {"world", {{"up", {0, 0, 1}}}},
          {"object", {{"mesh", "object.obj"}, {"category", "mug"}, {"mesh_units", "m"}}},
          {"camera",
           {{"width", kWidth}, {"height", kHeight}, {"fx", 60}, {"fy", 60}, {"cx", 32}, {"cy", 24}}},

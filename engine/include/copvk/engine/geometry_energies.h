@@ -3,6 +3,7 @@
 // E_pull with their gradients, for K initialisations x T frames in one call, on the GPU.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -33,6 +34,9 @@ struct GeometryTerms {
   // to the energies and their gradients alike.
   float stable_grasp_weight = 1.0f;
   float physical_weight = 1.0f;  // E_push and E_pull
+  // A fingertip region adds min(d, pull_reach) to E_pull (metres): one farther off the object
+  // than this is not pulled onto it. Infinity is SPEC.md's E_pull.
+  float pull_reach = std::numeric_limits<float>::infinity();
 };
 
 struct GeometryResult {

@@ -21,6 +21,9 @@ struct SegmentStart {
   Eigen::Isometry3d T_frame_from_object = Eigen::Isometry3d::Identity();
   double scale = 1;
   std::string source;  // "yaw 3", "prior 2", "propagated from segment 1", ...
+  // Between results that fit the masks about equally well, the higher is chosen (a static
+  // start on a steadier resting face over one on a less steady face).
+  int preference = 0;
   // Where not empty, frame t's own start instead (one per frame; per-frame layouts only).
   std::vector<Eigen::Isometry3d> per_frame;
 };
@@ -36,8 +39,11 @@ struct SolverSettings {
   // front and back faces meet at the contour, their halos add up outside the object but not
   // inside, so a wide blur shrinks the fitted silhouette (the object sits too far away).
   float sigma_start = 1.64f, sigma_end = 1.64f;
-  // Dropping clear losers: after `prune_after` steps only the `keep` starts with the highest
-  // mean IoU go on (0: all go on to the end).
+  // Dropping clear losers: every `prune_after` steps the starts with the highest mean IoU go
+  // on, a quarter of them (rounded up) but never fewer than `keep`, until `keep` are left; with
+  // prune_after 0, `keep` from the first step (keep 0: all go on to the end). Many starts
+  // (a spread over SO(3)) are thinned in stages, so that one in a narrow basin is judged after
+  // it has had time to converge; 12 or fewer are cut to 3 at once.
   int prune_after = 0;
   std::size_t keep = 0;
   // HOMan's temporal term, added to the energies where set (the HOMan baseline).
@@ -46,6 +52,7 @@ struct SolverSettings {
 
 struct SolvedStart {
   std::string source;
+  int preference = 0;                    // the start's
   std::vector<Eigen::Isometry3d> poses;  // T, T_frame_from_object
   double scale = 1;
   // At the returned poses, weights included, summed over the T frames.
