@@ -214,6 +214,28 @@ TEST_CASE("COP chooses among the starts that ran to the end", "[cop]") {
   CHECK_THROWS_AS(cop::choose_start(s, cop::Select::Iou, reason), Error);
 }
 
+TEST_CASE("COP prefers the steadier start between near-equal fits", "[cop]") {
+  cop::SolvedSegment s;
+  s.starts.resize(3);
+  s.starts[0].iou = 0.970;  // upright: resting face 0
+  s.starts[1].iou = 0.971;  // upside down: resting face 2
+  s.starts[1].preference = -2;
+  s.starts[2].iou = 0.990;
+  s.starts[2].preference = -1;
+  std::string reason;
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 2);  // clearly better: it wins
+  CHECK(reason == "highest mean IoU (0.990)");
+  s.starts[2].iou = 0.5;
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 0);  // within 0.005: the steadier
+  CHECK(reason == "mean IoU 0.970, within 0.005 of the highest (0.971), from a steadier start");
+  s.starts[0].iou = 0.960;  // 0.011 apart: the fit decides
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 1);
+  s.starts[0].mask = 0.1001;  // E_mask takes the lowest, whatever the preference
+  s.starts[1].mask = 0.1;
+  s.starts[2].mask = 0.2;
+  CHECK(cop::choose_start(s, cop::Select::Mask, reason) == 1);
+}
+
 TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:12", 5);

@@ -149,16 +149,21 @@ std::size_t choose_start(const SolvedSegment& s, Select select, std::string& rea
   if (!best) throw Error(ErrorKind::Numerical, "every initialisation diverged");
   // An upright and an upside-down mug can fit the masks to within 0.001 IoU: between results
   // that close, the start's preference (the steadier resting face) decides.
-  if (select == Select::Iou) {
-    const SolvedStart& top = s.starts[*best];
+  const std::size_t top = *best;
+  if (select == Select::Iou)
     for (std::size_t i = 0; i < s.starts.size(); ++i) {
       const SolvedStart& st = s.starts[i];
-      if (st.diverged || st.dropped != top.dropped || st.iou < top.iou - kIouTie) continue;
+      if (st.diverged || st.dropped != s.starts[top].dropped ||
+          st.iou < s.starts[top].iou - kIouTie)
+        continue;
       if (st.preference > s.starts[*best].preference) best = i;
     }
-  }
-  char text[96];
-  if (select == Select::Iou)
+  char text[128];
+  if (select == Select::Iou && *best != top)
+    std::snprintf(text, sizeof text,
+                  "mean IoU %.3f, within %.3f of the highest (%.3f), from a steadier start",
+                  s.starts[*best].iou, kIouTie, s.starts[top].iou);
+  else if (select == Select::Iou)
     std::snprintf(text, sizeof text, "highest mean IoU (%.3f)", s.starts[*best].iou);
   else
     std::snprintf(text, sizeof text, "lowest E_mask (%.4g)", s.starts[*best].mask);
