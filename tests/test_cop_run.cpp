@@ -91,7 +91,7 @@ TEST_CASE("COP samples a segment's valid frames linearly", "[cop]") {
   CHECK(cop::sample_frames(valid, 1) == std::vector<std::size_t>{10});
 }
 
-TEST_CASE("COP's static translation: where the mask rays meet, else 0.5 m along them", "[cop]") {
+TEST_CASE("COP's static translation: where the mask rays meet, else along them", "[cop]") {
   const Eigen::Vector3d point(0.1, -0.2, 0.3);
   hit::Bundle b;
   cop::SegmentInput in;
@@ -126,6 +126,12 @@ TEST_CASE("COP's static translation: where the mask rays meet, else 0.5 m along 
   const Eigen::Vector3d fallback = cop::triangulate_mask_rays(b, in);
   const Eigen::Isometry3d W0 = hit::isometry(*b.frames[0].T_world_from_camera);
   CHECK(((W0.inverse() * fallback).z()) == Approx(0.5).epsilon(0.01));
+
+  // With the object's mean silhouette area, the depth at which it covers the largest mask's
+  // pixels: 0.004 m^2 as 1,000 px at f = 500 is 500 sqrt(0.004 / 1000) = 1 m away.
+  in.mask_pixels = {1000, 500, 500, 500};
+  const Eigen::Vector3d sized = cop::triangulate_mask_rays(b, in, 0.004);
+  CHECK(((W0.inverse() * sized).z()) == Approx(500 * std::sqrt(0.004 / 1000)).epsilon(0.01));
 }
 
 TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
@@ -212,6 +218,18 @@ TEST_CASE("COP chooses among the starts that ran to the end", "[cop]") {
   CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 0);
   s.starts[0].diverged = true;
   CHECK_THROWS_AS(cop::choose_start(s, cop::Select::Iou, reason), Error);
+}
+
+TEST_CASE("a convex object's mean silhouette is a quarter of its surface", "[cop]") {
+  // Cauchy's formula; 64 view directions sample it to a few per cent.
+  const double a = 0.12, b = 0.08, c = 0.05;
+  std::vector<float> box;
+  for (int i = 0; i < 8; ++i)
+    for (double x : {(i & 1) ? a / 2 : -a / 2, (i & 2) ? b / 2 : -b / 2, (i & 4) ? c / 2 : -c / 2})
+      box.push_back(float(x));
+  const double quarter = 2 * (a * b + b * c + c * a) / 4;
+  CHECK(cop::mean_silhouette_area(box) == Approx(quarter).epsilon(0.03));
+  CHECK(cop::mean_silhouette_area(std::vector<float>{0, 0, 0, 1, 0, 0}) == 0);  // no area
 }
 
 TEST_CASE("COP prefers the steadier start between near-equal fits", "[cop]") {
