@@ -327,10 +327,11 @@ TEST_CASE("COP weighs the physical terms of unstable segments on their own where
         for (const SolvedStart& st : r.segments[i].starts) sum += st.push + st.pull;
     return sum;
   };
+  REQUIRE(settings.lambda_phys_unstable == 0.0f);  // the default: off in unstable segments
+  const cop::CopResult apart = cop::run_cop(test::context(), b, settings);
+  settings.lambda_phys_unstable.reset();  // SPEC.md's: lambda_phys there too
   const cop::CopResult same = cop::run_cop(test::context(), b, settings);
   CHECK(physical(same, SegmentType::Unstable) > 0);
-  settings.lambda_phys_unstable = 0;
-  const cop::CopResult apart = cop::run_cop(test::context(), b, settings);
   CHECK(physical(apart, SegmentType::Unstable) == 0);
   CHECK(physical(apart, SegmentType::Stable) > 0);
   for (const SolvedStart& st : apart.segments[1].starts)
