@@ -244,8 +244,8 @@ TEST_CASE("COP prefers the steadier start between near-equal fits", "[cop]") {
   CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 2);  // clearly better: it wins
   CHECK(reason == "highest mean IoU (0.990)");
   s.starts[2].iou = 0.5;
-  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 0);  // within 0.005: the steadier
-  CHECK(reason == "mean IoU 0.970, within 0.005 of the highest (0.971), from a steadier start");
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 0);  // within 0.01: the preferred
+  CHECK(reason == "mean IoU 0.970, within 0.010 of the highest (0.971), from a preferred start");
   s.starts[0].iou = 0.960;  // 0.011 apart: the fit decides
   CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 1);
   s.starts[0].mask = 0.1001;  // E_mask takes the lowest, whatever the preference

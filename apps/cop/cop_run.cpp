@@ -41,7 +41,12 @@ ObjectModel object_model(const hit::Bundle& b) {
 
 bool propagates(Method m) { return m == Method::Cop; }
 
-constexpr double kIouTie = 0.005;  // mean IoUs closer than this fit the masks equally well
+// Mean IoUs closer than this fit the masks equally well: masks a pixel off at the contour move
+// an IoU by about that much. Over hitbench's 27 timelines at SPEC.md's settings, choosing by
+// preference within 0.01 (the starts' recorded IoUs and ADDs of 6a92747) would find 100 / 97.2
+// / 96.6 % of the static / unstable / stable segments against 97.1 / 94.4 / 89.7 % by IoU alone;
+// within 0.005, 97.1 / 97.2 / 89.7.
+constexpr double kIouTie = 0.01;
 
 // (R / 256)^2: the blur is given at R = 256 and kept the same fraction of the crop.
 float blur_scale(const CopSettings& c) {
@@ -147,8 +152,9 @@ std::size_t choose_start(const SolvedSegment& s, Select select, std::string& rea
     if (best) break;
   }
   if (!best) throw Error(ErrorKind::Numerical, "every initialisation diverged");
-  // An upright and an upside-down mug can fit the masks to within 0.001 IoU: between results
-  // that close, the start's preference (the steadier resting face) decides.
+  // An upright and an upside-down mug can fit the masks to within 0.001 IoU, a prior and the
+  // pose carried from the neighbour to within 0.005: between results that close, the start's
+  // preference decides.
   const std::size_t top = *best;
   if (select == Select::Iou)
     for (std::size_t i = 0; i < s.starts.size(); ++i) {
@@ -161,7 +167,7 @@ std::size_t choose_start(const SolvedSegment& s, Select select, std::string& rea
   char text[128];
   if (select == Select::Iou && *best != top)
     std::snprintf(text, sizeof text,
-                  "mean IoU %.3f, within %.3f of the highest (%.3f), from a steadier start",
+                  "mean IoU %.3f, within %.3f of the highest (%.3f), from a preferred start",
                   s.starts[*best].iou, kIouTie, s.starts[top].iou);
   else if (select == Select::Iou)
     std::snprintf(text, sizeof text, "highest mean IoU (%.3f)", s.starts[*best].iou);

@@ -150,7 +150,7 @@ std::vector<std::size_t> visiting_order(const hit::Bundle& bundle, Method method
 
 // The best of a segment's starts by `select` among those that ran to the end without
 // diverging, else among the dropped ones, and why ("highest mean IoU (0.912)"); by IoU, of
-// those within 0.005 of the highest, the one whose start is preferred (SegmentStart::preference). A
+// those within 0.01 of the highest, the one whose start is preferred (SegmentStart::preference). A
 // dropped start's pose is half-optimised; at full size its IoU can still beat the finished starts',
 // as a cup's prior dropped at step 40 did, turned 73 degrees. Throws copvk::Error (Numerical) when
 // every start diverged.

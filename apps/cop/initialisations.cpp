@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kFallbackDepth = 0.5;  // metres, SPEC.md
 constexpr double kMinRaySpread = 2 * std::numbers::pi / 180;
+constexpr double kZUpAngle = 10 * std::numbers::pi / 180;
 
 Eigen::Isometry3d world_from_camera(const hit::Bundle& b, std::size_t i) {
   return hit::isometry(*b.frames[i].T_world_from_camera);
@@ -111,9 +112,9 @@ std::vector<RestingOrientation> resting_orientations(const hit::Bundle& b,
   const auto up_array = hit::world_up_or_z(b);
   const Eigen::Vector3d up(up_array[0], up_array[1], up_array[2]);
   const auto standing = [&](const Eigen::Vector3d& down, double p, std::string name) {
-    return RestingOrientation{
-        Eigen::Quaterniond::FromTwoVectors(down.normalized(), -up).toRotationMatrix(), p,
-        std::move(name)};
+    const Eigen::Matrix3d R =
+        Eigen::Quaterniond::FromTwoVectors(down.normalized(), -up).toRotationMatrix();
+    return RestingOrientation{R, p, std::move(name), R.col(2).dot(up) > std::cos(kZUpAngle)};
   };
   if (mode == StaticStarts::Paper) return {standing(-Eigen::Vector3d::UnitZ(), 1, "z up")};
   if (b.object.up) {
@@ -144,7 +145,7 @@ std::vector<SegmentStart> static_starts(const hit::Bundle& b, const SegmentInput
     for (std::size_t i = 0; i < yaws; ++i) {
       const RestingOrientation& o = orientations[r];
       SegmentStart s;
-      s.preference = -int(r);
+      s.preference = o.mesh_z_up ? 1 : -int(r);
       s.T_frame_from_object.linear() =
           Eigen::AngleAxisd(2 * std::numbers::pi * double(i) / double(yaws), up) * o.rotation;
       s.T_frame_from_object.translation() =
@@ -223,6 +224,7 @@ SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const Segm
     for (std::size_t t = 0; t < to_in.frames.size(); ++t)
       s.per_frame.push_back(to_in.camera_from_frame[t].inverse() * at_frame(to_in.frames[t]));
   s.scale = scale;
+  s.preference = b.segments[to].type == hit::SegmentType::Static ? 0 : 1;
   s.source = "propagated from segment " + std::to_string(from) + " (" +
              hit::segment_type_name(fs.type) + ")" + (rests ? ", at rest" : "");
   return s;

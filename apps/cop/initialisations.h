@@ -37,6 +37,7 @@ struct RestingOrientation {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   double probability = 1;  // quasi-static (optim/resting_poses.h); 1 where declared
   std::string name;        // "resting face 0 (p 0.41)", "object.up", "z up"
+  bool mesh_z_up = false;  // the mesh's z axis points up (within 10 degrees)
 };
 
 // The orientations static segments start from, most likely first. Resting: the face
@@ -52,7 +53,9 @@ std::vector<RestingOrientation> resting_orientations(const hit::Bundle& bundle,
                                                      std::size_t max_poses = 4);
 
 // Static: each orientation at `yaws` turns 2 pi i / yaws about the world's up, the object's
-// centre at the triangulated point (triangulate_mask_rays with `silhouette_area`).
+// centre at the triangulated point (triangulate_mask_rays with `silhouette_area`). Where the
+// masks cannot choose (cop::choose_start), the mesh's own z up wins (the CAD convention of
+// EPIC-HIT's templates, SPEC.md's assumption), then the steadier face.
 std::vector<SegmentStart> static_starts(const hit::Bundle& bundle, const SegmentInput& input,
                                         const std::vector<RestingOrientation>& orientations,
                                         const Eigen::Vector3d& object_centre, double scale,
@@ -77,7 +80,9 @@ std::vector<SegmentStart> unstable_starts(double scale);
 // poses, else assuming the two frames' cameras coincide). With `at_rest`, from a static
 // segment into an unstable one whose frames all have camera poses, every frame of `to` gets its
 // own start: the object where the static segment left it in the world. `poses`: the solved
-// segment's T T_frame_from_object at `from_input.frames`.
+// segment's T T_frame_from_object at `from_input.frames`. Into a hand segment it is preferred
+// over the segment's own starts where the masks cannot choose (cop::choose_start): it agrees
+// with the neighbour.
 SegmentStart propagated_start(const hit::Bundle& bundle, std::size_t from,
                               const SegmentInput& from_input,
                               const std::vector<Eigen::Isometry3d>& poses, double scale,

@@ -32,6 +32,7 @@ std::optional<SegmentStart> tracked_start(SegmentEnergies& energies, const hit::
   s.scale = scale;
   std::size_t fitted = 0;
   for (const MaskFit& f : fits) fitted += f.has_mask;
+  s.preference = 1;  // agrees with the static neighbour (initialisations.h, propagated_start)
   s.source = "tracked from segment " + std::to_string(from) + " (static), " +
              std::to_string(fitted) + " frames by mask";
   const auto hand = camera_from_segment_frame(b, gs, grasp_edge);
