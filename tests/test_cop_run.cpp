@@ -2,6 +2,7 @@
 // rays, propagation between segment frames, and whole runs on generated bundles.
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <numbers>
 
 #include "cop/cop_run.h"
@@ -40,7 +41,9 @@ hit::Bundle timeline_of(const std::vector<SegmentType>& types) {
   return b;
 }
 
-hit::Bundle generated(const test::TempDir& tmp, const std::string& timeline, std::uint64_t seed) {
+// `adjust` changes the generator's options before it runs.
+hit::Bundle generated(const test::TempDir& tmp, const std::string& timeline, std::uint64_t seed,
+                      const std::function<void(synth::SynthOptions&)>& adjust = {}) {
   synth::SynthOptions o;
   o.output = tmp / "hit";
   o.seed = seed;
@@ -48,6 +51,7 @@ hit::Bundle generated(const test::TempDir& tmp, const std::string& timeline, std
   o.frames = 24;
   o.noise = synth::NoiseLevel::None;
   o.image_scale = 0.5;
+  if (adjust) adjust(o);
   synth::generate_bundle(test::context(), o, [](std::size_t, std::size_t) {});
   return hit::load_bundle(tmp / "hit");
 }
@@ -401,17 +405,10 @@ TEST_CASE("COP finds a resting object whatever the mesh's frame and the world's 
   for (const bool world : {false, true}) {
     INFO("random world up " << world);
     test::TempDir tmp;
-    synth::SynthOptions o;
-    o.output = tmp / "hit";
-    o.seed = 5;
-    o.timeline = "static:12";
-    o.frames = 24;
-    o.noise = synth::NoiseLevel::None;
-    o.image_scale = 0.5;
-    o.random_object_frame = true;
-    o.random_world_up = world;
-    synth::generate_bundle(test::context(), o, [](std::size_t, std::size_t) {});
-    const hit::Bundle b = hit::load_bundle(tmp / "hit");
+    const hit::Bundle b = generated(tmp, "static:12", 5, [&](synth::SynthOptions& o) {
+      o.random_object_frame = true;
+      o.random_world_up = world;
+    });
     REQUIRE(b.world_up);
     CHECK((std::abs((*b.world_up)[2] - 1) > 1e-3) == world);
     cop::CopSettings settings = resting_object_settings();

@@ -235,8 +235,10 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   result.scale_optimised =
       c.scale == ScaleMode::Optimise ||
       (c.scale == ScaleMode::Auto && !(b.ground_truth && !b.ground_truth->object_mesh));
-  result.resting =
-      resting_orientations(b, object.mesh.vertices, object.mesh.faces, c.static_starts);
+  if (std::any_of(b.segments.begin(), b.segments.end(),
+                  [](const hit::Segment& s) { return s.type == hit::SegmentType::Static; }))
+    result.resting =
+        resting_orientations(b, object.mesh.vertices, object.mesh.faces, c.static_starts);
   result.visits = visiting_order(b, c.method, c.order);
   result.iterations = c.iterations;
   result.segments.resize(b.segments.size());

@@ -139,7 +139,7 @@ struct CopResult {
   double coarse_mesh_error = 0;                       // its deviation, relative to the extent
   std::vector<TrackedFrame> unseen_hand;              // the unseen-hand frames fitted
   double unseen_hand_seconds = 0;
-  std::vector<RestingOrientation> resting;  // what static segments started from
+  std::vector<RestingOrientation> resting;  // what static segments started from (if any)
 };
 
 // The segments in the order they are solved: Circle starts at the longest static segment (the

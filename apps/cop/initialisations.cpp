@@ -16,6 +16,11 @@ constexpr double kFallbackDepth = 0.5;  // metres, SPEC.md
 constexpr double kMinRaySpread = 2 * std::numbers::pi / 180;
 constexpr double kZUpAngle = 10 * std::numbers::pi / 180;
 
+Eigen::Vector3d world_up(const hit::Bundle& b) {
+  const auto up = hit::world_up_or_z(b);
+  return {up[0], up[1], up[2]};
+}
+
 Eigen::Isometry3d world_from_camera(const hit::Bundle& b, std::size_t i) {
   return hit::isometry(*b.frames[i].T_world_from_camera);
 }
@@ -109,12 +114,11 @@ std::vector<RestingOrientation> resting_orientations(const hit::Bundle& b,
                                                      std::span<const std::uint32_t> faces,
                                                      StaticStarts mode, double min_probability,
                                                      std::size_t max_poses) {
-  const auto up_array = hit::world_up_or_z(b);
-  const Eigen::Vector3d up(up_array[0], up_array[1], up_array[2]);
+  const Eigen::Vector3d up = world_up(b);
   const auto standing = [&](const Eigen::Vector3d& down, double p, std::string name) {
-    const Eigen::Matrix3d R =
-        Eigen::Quaterniond::FromTwoVectors(down.normalized(), -up).toRotationMatrix();
-    return RestingOrientation{R, p, std::move(name), R.col(2).dot(up) > std::cos(kZUpAngle)};
+    return RestingOrientation{
+        Eigen::Quaterniond::FromTwoVectors(down.normalized(), -up).toRotationMatrix(), p,
+        std::move(name), down.normalized()};
   };
   if (mode == StaticStarts::Paper) return {standing(-Eigen::Vector3d::UnitZ(), 1, "z up")};
   if (b.object.up) {
@@ -138,14 +142,14 @@ std::vector<SegmentStart> static_starts(const hit::Bundle& b, const SegmentInput
                                         const Eigen::Vector3d& object_centre, double scale,
                                         std::size_t yaws, double silhouette_area) {
   const Eigen::Vector3d at = triangulate_mask_rays(b, in, silhouette_area);
-  const auto up_array = hit::world_up_or_z(b);
-  const Eigen::Vector3d up(up_array[0], up_array[1], up_array[2]);
+  const Eigen::Vector3d up = world_up(b);
   std::vector<SegmentStart> out;
   for (std::size_t r = 0; r < orientations.size(); ++r)
     for (std::size_t i = 0; i < yaws; ++i) {
       const RestingOrientation& o = orientations[r];
       SegmentStart s;
-      s.preference = o.mesh_z_up ? 1 : -int(r);
+      const bool mesh_z_up = -o.down.z() > std::cos(kZUpAngle);
+      s.preference = mesh_z_up ? 1 : -int(r);
       s.T_frame_from_object.linear() =
           Eigen::AngleAxisd(2 * std::numbers::pi * double(i) / double(yaws), up) * o.rotation;
       s.T_frame_from_object.translation() =

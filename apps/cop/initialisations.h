@@ -37,13 +37,13 @@ struct RestingOrientation {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   double probability = 1;  // quasi-static (optim/resting_poses.h); 1 where declared
   std::string name;        // "resting face 0 (p 0.41)", "object.up", "z up"
-  bool mesh_z_up = false;  // the mesh's z axis points up (within 10 degrees)
+  Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();  // mesh frame, unit: toward the plane
 };
 
 // The orientations static segments start from, most likely first. Resting: the face
 // object.up declares where the bundle has it, else the mesh's most stable resting poses of
 // probability at least `min_probability` (at most `max_poses`; the most stable always; a slim
-// bottle dropped at random stands upright 1 % of the time), each turned so that
+// bottle dropped at random stands upright 2 % of the time), each turned so that
 // its face lies on a plane normal to the world's up. Paper: the mesh's z axis along world up.
 std::vector<RestingOrientation> resting_orientations(const hit::Bundle& bundle,
                                                      std::span<const float> vertices,

@@ -90,12 +90,10 @@ void add_run_command(CLI::App& app) {
     const auto up = hit::world_up_or_z(bundle);
     info.settings["world_up"] = {{"direction", up}, {"declared", bundle.world_up.has_value()}};
     nlohmann::json resting = nlohmann::json::array();
-    for (const cop::RestingOrientation& o : result.resting) {
-      const Eigen::Vector3d down = o.rotation.transpose() * -Eigen::Vector3d(up[0], up[1], up[2]);
+    for (const cop::RestingOrientation& o : result.resting)
       resting.push_back({{"name", o.name},
                          {"probability", o.probability},
-                         {"down_in_object", {down.x(), down.y(), down.z()}}});
-    }
+                         {"down_in_object", {o.down.x(), o.down.y(), o.down.z()}}});
     info.settings["static_orientations"] = resting;
     for (std::size_t si = 0; si < result.segments.size(); ++si)
       info.timings_s.emplace_back("segment " + std::to_string(si), result.segments[si].seconds);
