@@ -342,6 +342,30 @@ TEST_CASE("COP weighs the physical terms of unstable segments on their own where
     CHECK(st.total == Approx(st.mask + st.stable_grasp + st.push + st.pull));
 }
 
+TEST_CASE("COP corrects the estimated hand in stable grasps, SPEC.md's layout one setting away",
+          "[cop]") {
+  test::TempDir tmp;
+  const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
+  cop::CopSettings settings;
+  settings.iterations = 4;
+  settings.frames = 3;
+  settings.render_size = 48;
+  REQUIRE(settings.correct_hand);  // the default
+  for (const bool correct : {true, false}) {
+    INFO("correct_hand " << correct);
+    settings.correct_hand = correct;
+    const cop::CopResult r = cop::run_cop(test::context(), b, settings);
+    for (std::size_t i = 0; i < b.segments.size(); ++i) {
+      const bool stable = b.segments[i].type == SegmentType::Stable;
+      for (const SolvedStart& st : r.segments[i].starts) {
+        CHECK(st.hand_corrections.size() == (stable && correct ? st.poses.size() : 0));
+        CHECK(st.total == Approx(st.mask + st.stable_grasp + st.push + st.pull + st.hand_prior));
+        if (!(stable && correct)) CHECK(st.hand_prior == 0);
+      }
+    }
+  }
+}
+
 TEST_CASE("HOMan: per-frame poses in every segment, smoothness instead of E_SG, no propagation",
           "[cop]") {
   test::TempDir tmp;

@@ -257,16 +257,22 @@ TEST_CASE("run files: segments.json, run.json and DONE last", "[results]") {
   s.last = 104;
   s.hand = "left";
   s.frames_used = {101, 103, 104};
-  s.initialisations = {{"prior 0", 1.5, 0.2, 0.01, 0.02, 0, 1.73, 0.61},
-                       {"prior 1", 0.9, 0.1, 0, 0.01, 0.003, 1.013, 0.78}};
+  s.initialisations = {{"prior 0", 1.5, 0.2, 0.01, 0.02, 0, 0, 1.73, 0.61},
+                       {"prior 1", 0.9, 0.1, 0, 0.01, 0.003, 0.004, 1.017, 0.78}};
   s.chosen = 1;
   s.reason = "highest mean IoU (0.78)";
+  std::array<double, 16> shifted{1, 0, 0, 0.004, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  s.hand_corrections.assign(3, shifted);
   results::write_segments_json(out / "segments.json", {s});
   const auto seg = nlohmann::json::parse(test::read_file(out / "segments.json"));
   CHECK(seg["segments"][0]["initialisations"][1]["energies"]["total"].get<double>() ==
-        Approx(1.013));
+        Approx(1.017));
   CHECK(seg["segments"][0]["initialisations"][1]["energies"]["smoothness"].get<double>() ==
         Approx(0.003));
+  CHECK(seg["segments"][0]["initialisations"][1]["energies"]["hand_prior"].get<double>() ==
+        Approx(0.004));
+  REQUIRE(seg["segments"][0]["hand_corrections"].size() == 3);
+  CHECK(seg["segments"][0]["hand_corrections"][2][3].get<double>() == 0.004);
   CHECK(seg["segments"][0]["chosen"] == 1);
   CHECK(seg["segments"][0]["hand"] == "left");
   results::RunInfo run{"0.1.0", "llvmpipe", "Mesa 22.3.6", {{"iters", 200}}, 7, {{"total", 12.5}}};

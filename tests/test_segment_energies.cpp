@@ -198,6 +198,45 @@ TEST_CASE("segment energies: terms and weights switch the energies they should",
   CHECK(st.total[0] == Approx(all.mask[0]));
 }
 
+TEST_CASE("segment energies: the hand-object terms at their own poses", "[optim]") {
+  // PoseLayout::CorrectedHand: the masks see one set of poses, the geometric terms another.
+  Scene s = make_scene(2, 3, 21);
+  SegmentEnergies energies(test::context(), s.object, {kSize, kSize});
+  energies.set_segment(s.frames);
+  std::vector<Pose> elsewhere = s.poses;
+  for (std::size_t i = 0; i < elsewhere.size(); ++i) elsewhere[i][3] += 0.003f * float(i + 1);
+  const SegmentEvaluation split = energies.evaluate(s.poses, s.scales, {}, elsewhere);
+  SegmentWeights mask_only, geometry_only;
+  mask_only.geometry = {false, false, false};
+  geometry_only.mask = false;
+  const SegmentEvaluation m = energies.evaluate(s.poses, s.scales, mask_only);
+  const SegmentEvaluation g = energies.evaluate(elsewhere, s.scales, geometry_only);
+  REQUIRE(split.geometry_grad.size() == s.poses.size());
+  CHECK(m.geometry_grad.empty());
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(split.mask[k] == Approx(m.mask[k]));
+    CHECK(split.stable_grasp[k] == Approx(g.stable_grasp[k]));
+    CHECK(split.push[k] == Approx(g.push[k]));
+    CHECK(split.pull[k] == Approx(g.pull[k]));
+    CHECK(g.pull[k] > 0);
+  }
+  for (std::size_t i = 0; i < s.poses.size(); ++i) {
+    CHECK((split.grad[i].translation - m.grad[i].translation).norm() <=
+          1e-5 * m.grad[i].translation.norm() + 1e-9);
+    CHECK((split.grad[i].rotation - m.grad[i].rotation).norm() <=
+          1e-5 * m.grad[i].rotation.norm() + 1e-9);
+    CHECK(split.grad[i].scale == Approx(m.grad[i].scale).margin(1e-9));
+    CHECK((split.geometry_grad[i].translation - g.grad[i].translation).norm() <=
+          1e-5 * g.grad[i].translation.norm() + 1e-9);
+    CHECK((split.geometry_grad[i].rotation - g.grad[i].rotation).norm() <=
+          1e-5 * g.grad[i].rotation.norm() + 1e-9);
+    CHECK(split.geometry_grad[i].scale == Approx(g.grad[i].scale).margin(1e-9));
+  }
+  CHECK(g.grad[0].translation.norm() > 0);
+  CHECK_THROWS_WITH(energies.evaluate(s.poses, s.scales, {}, std::span(elsewhere).first(2)),
+                    Contains("geometry poses"));
+}
+
 TEST_CASE("segment energies reject inconsistent segments clearly", "[optim][errors]") {
   Scene s = make_scene(1, 2, 13);
   SegmentEnergies energies(test::context(), s.object, {kSize, kSize});

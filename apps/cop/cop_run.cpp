@@ -64,14 +64,18 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
   s.adam.learning_rate = c.learning_rate;
   s.optimise_scale = scale;
   const bool hand = type != hit::SegmentType::Static;
-  s.layout = c.method == Method::Homan            ? PoseLayout::PerFrame
-             : !hand || c.method == Method::Rigid ? PoseLayout::Shared
-                                                  : PoseLayout::PerFrame;
-  if (c.method == Method::Homan)
-    s.smoothness = TemporalSmoothness{c.lambda_smooth, moments, input.camera_from_frame};
   GeometryTerms& g = s.weights.geometry;
   g.stable_grasp = hand && c.method != Method::Dynamic && c.method != Method::Homan &&
                    (type == hit::SegmentType::Stable || c.unstable_sg);
+  const bool corrected = c.correct_hand && g.stable_grasp && type == hit::SegmentType::Stable &&
+                         c.method != Method::Rigid;
+  s.layout = c.method == Method::Homan            ? PoseLayout::PerFrame
+             : !hand || c.method == Method::Rigid ? PoseLayout::Shared
+             : corrected                          ? PoseLayout::CorrectedHand
+                                                  : PoseLayout::PerFrame;
+  s.correction = c.hand_prior;
+  if (c.method == Method::Homan)
+    s.smoothness = TemporalSmoothness{c.lambda_smooth, moments, input.camera_from_frame};
   g.stable_grasp_weight = c.lambda_sg;
   g.physical_weight = type == hit::SegmentType::Unstable && c.lambda_phys_unstable
                           ? *c.lambda_phys_unstable

@@ -73,6 +73,11 @@ struct CopSettings {
   bool tracked_start = true;
   int mask_fit_iterations = 50;  // per frame, for both
   bool unstable_sg = false;      // E_SG in unstable segments too (the released code's behaviour)
+  // Stable grasps: the object rigid in the hand, the hand's estimated pose corrected per frame
+  // within hand_prior (PoseLayout::CorrectedHand; COP and its variants with E_SG). Off:
+  // SPEC.md's pose per frame held together by E_SG alone.
+  bool correct_hand = true;
+  HandCorrectionPrior hand_prior;
   // Static segments start from the mesh's likely resting faces (or object.up), each at
   // static_yaws turns about the world's up; Paper is SPEC.md's z-up mesh at the same yaws
   // (cop/initialisations.h).

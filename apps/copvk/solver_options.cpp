@@ -21,9 +21,13 @@ T parse_choice(const std::string& option, const std::string& text,
 
 cop::CopSettings SolverOptions::parsed() const {
   cop::CopSettings s = settings;
+  s.hand_prior.sigma_rad = hand_sigma_deg * 3.141592653589793 / 180;
+  s.correct_hand =
+      parse_choice<bool>("--correct-hand", correct_hand, {{"on", true}, {"off", false}});
   if (paper_energies) {
     s.lambda_phys_unstable.reset();
     s.pull_reach_unstable = 0;
+    s.correct_hand = false;
   }
   s.select = parse_choice<cop::Select>("--select", select,
                                        {{"iou", cop::Select::Iou}, {"mask", cop::Select::Mask}});
@@ -69,6 +73,10 @@ nlohmann::json SolverOptions::to_json() const {
           {"starts", s.spread_starts},
           {"mask_fit_iters", s.mask_fit_iterations},
           {"unstable_sg", s.unstable_sg},
+          {"correct_hand", paper_energies ? "off" : correct_hand},
+          {"hand_prior_weight", s.hand_prior.weight},
+          {"hand_sigma_m", s.hand_prior.sigma_m},
+          {"hand_sigma_deg", hand_sigma_deg},
           {"scale", scale},
           {"render_size", s.render_size},
           {"sigma_start_256", s.sigma_start_256},
@@ -96,7 +104,20 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--paper-energies", o.paper_energies,
                "SPEC.md's energies everywhere: E_push and E_pull at --lambda-phys in unstable "
-               "segments too, E_pull without a reach (overrides --lambda-phys-unstable)");
+               "segments too, E_pull without a reach, no hand correction (overrides "
+               "--lambda-phys-unstable and --correct-hand)");
+  cmd.add_option("--correct-hand", o.correct_hand,
+                 "Stable grasps: the object rigid in a hand whose estimated pose is corrected "
+                 "per frame (on), or a pose per frame held by E_SG alone (off; SPEC.md)");
+  cmd.add_option("--hand-prior", s.hand_prior.weight,
+                 "Weight of the Gaussian prior on the hand's corrections")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--hand-sigma-m", s.hand_prior.sigma_m,
+                 "Standard deviation of the hand estimate's wrist position (metres)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--hand-sigma-deg", o.hand_sigma_deg,
+                 "Standard deviation of the hand estimate's rotation (degrees)")
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--pull-reach-unstable", s.pull_reach_unstable,
                  "In unstable segments, fingertips farther than this off the object (metres) "
                  "are not pulled onto it (0: no limit, SPEC.md's E_pull)")

@@ -11,8 +11,10 @@ namespace copvk::cli {
 struct SolverOptions {
   cop::CopSettings settings;
   bool paper_energies = false;  // SPEC.md's weights and terms in every segment type
+  double hand_sigma_deg = 5;    // cop::HandCorrectionPrior::sigma_rad, in degrees
   std::string select = "iou", order = "circle", scale = "auto", into_unstable = "rest",
-              unseen_hand = "fit", tracked_start = "on", static_starts = "resting";
+              unseen_hand = "fit", tracked_start = "on", static_starts = "resting",
+              correct_hand = "on";
 
   // `settings` with the named choices parsed (a clear error names the option and the choices).
   cop::CopSettings parsed() const;

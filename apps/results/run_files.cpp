@@ -32,19 +32,22 @@ void write_segments_json(const fs::path& file, const std::vector<SegmentReport>&
                      {"push", i.push},
                      {"pull", i.pull},
                      {"smoothness", i.smoothness},
+                     {"hand_prior", i.hand_prior},
                      {"total", i.total}}},
                    {"iou", i.iou}};
       if (i.ground_truth_add_m) init["ground_truth_add_m"] = *i.ground_truth_add_m;
       inits.push_back(init);
     }
-    list.push_back({{"type", s.type},
+    json segment = {{"type", s.type},
                     {"first", s.first},
                     {"last", s.last},
                     {"hand", s.hand ? json(*s.hand) : json(nullptr)},
                     {"frames_used", s.frames_used},
                     {"initialisations", inits},
                     {"chosen", s.chosen},
-                    {"reason", s.reason}});
+                    {"reason", s.reason}};
+    if (!s.hand_corrections.empty()) segment["hand_corrections"] = s.hand_corrections;
+    list.push_back(segment);
   }
   io::write_text_file_atomic(file, json{{"copvk_segments", 1}, {"segments", list}}.dump(1) + "\n");
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The rest of a run's output directory (docs/format.md, "Outputs"): segments.json, run.json
 // and DONE, which is written last so that an interrupted run never looks complete.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -13,8 +14,9 @@ namespace copvk::results {
 
 struct InitialisationReport {
   std::string source;  // "prior 3", "yaw 7", "identity", "propagated from segment 1", ...
-  double mask = 0, stable_grasp = 0, push = 0, pull = 0, smoothness = 0, total = 0;  // final
-  double iou = 0;  // mean over the frames
+  double mask = 0, stable_grasp = 0, push = 0, pull = 0, smoothness = 0, hand_prior = 0,
+         total = 0;  // final
+  double iou = 0;    // mean over the frames
   // Where the bundle has ground-truth object poses: this initialisation's result's ADD
   // (symmetry-aware, metres, over the optimised frames), so a run shows whether the choice or
   // the optimisation missed the truth. Never used by the solver.
@@ -29,6 +31,9 @@ struct SegmentReport {
   std::vector<InitialisationReport> initialisations;
   std::size_t chosen = 0;
   std::string reason;  // "highest mean IoU (0.83)", "lowest E_mask (1.2)"
+  // The chosen initialisation's corrections of the estimated hand, one per frame used
+  // (T_hand_from_corrected_hand, row-major; empty where the hand was not corrected).
+  std::vector<std::array<double, 16>> hand_corrections;
 };
 
 struct RunInfo {

@@ -111,10 +111,15 @@ struct SegmentEnergies::Impl {
   }
 
   SegmentEvaluation evaluate(std::span<const std::array<float, 16>> poses,
-                             std::span<const float> scales, const SegmentWeights& weights) {
+                             std::span<const float> scales, const SegmentWeights& weights,
+                             std::span<const std::array<float, 16>> geometry_poses) {
     check(poses, scales);
     const std::uint32_t T = segment.frames;
     const std::size_t K = scales.size(), V = object.vertices.size() / 3;
+    const bool split = !geometry_poses.empty();
+    if (split && geometry_poses.size() != poses.size())
+      fail_input("segment energies: " + std::to_string(geometry_poses.size()) +
+                 " geometry poses; expected K x T = " + std::to_string(poses.size()));
 
     SegmentEvaluation out;
     out.mask.assign(K, 0.0);
@@ -122,13 +127,15 @@ struct SegmentEnergies::Impl {
     out.push.assign(K, 0.0);
     out.pull.assign(K, 0.0);
     out.mask_per_view.assign(K * T, 0.0f);
-    std::vector<float> grad(K * T * V * 3, 0.0f);  // per posed vertex, in the poses' frame
+    // Per posed vertex, in the poses' frame: the mask's and, where they share the poses, the
+    // geometric terms'.
+    std::vector<float> grad(K * T * V * 3, 0.0f), geometry_grad;
     GeometryResult geo;
     const bool geometric = segment.hand && (weights.geometry.stable_grasp ||
                                             weights.geometry.push || weights.geometry.pull);
     if (geometric) {
-      geo = geometry.evaluate(poses, scales, weights.geometry);
-      grad = std::move(geo.grad_vertices);
+      geo = geometry.evaluate(split ? geometry_poses : poses, scales, weights.geometry);
+      (split ? geometry_grad : grad) = std::move(geo.grad_vertices);
       out.stable_grasp = geo.stable_grasp;
       out.push = geo.push;
       out.pull = geo.pull;
@@ -144,8 +151,18 @@ struct SegmentEnergies::Impl {
                              std::span(grad).subspan(i * V * 3, V * 3));
       }
     }
-    out.grad = chain_to_poses(object.vertices, object.normals, poses, per_pose_scales(scales, T),
-                              grad, geo.grad_normals);
+    const std::vector<float> pose_scales = per_pose_scales(scales, T);
+    if (split) {
+      out.grad = chain_to_poses(object.vertices, object.normals, poses, pose_scales, grad);
+      if (geometric)
+        out.geometry_grad = chain_to_poses(object.vertices, object.normals, geometry_poses,
+                                           pose_scales, geometry_grad, geo.grad_normals);
+      else
+        out.geometry_grad.assign(K * T, PoseGradient{});
+    } else {
+      out.grad = chain_to_poses(object.vertices, object.normals, poses, pose_scales, grad,
+                                geo.grad_normals);
+    }
     out.total.resize(K);
     for (std::size_t k = 0; k < K; ++k)
       out.total[k] = out.mask[k] + out.stable_grasp[k] + out.push[k] + out.pull[k];
@@ -178,8 +195,9 @@ std::vector<double> SegmentEnergies::ious(std::span<const std::array<float, 16>>
 
 SegmentEvaluation SegmentEnergies::evaluate(std::span<const std::array<float, 16>> poses,
                                             std::span<const float> scales,
-                                            const SegmentWeights& weights) {
-  return impl_->evaluate(poses, scales, weights);
+                                            const SegmentWeights& weights,
+                                            std::span<const std::array<float, 16>> geometry_poses) {
+  return impl_->evaluate(poses, scales, weights, geometry_poses);
 }
 
 }  // namespace copvk

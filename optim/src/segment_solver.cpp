@@ -20,16 +20,26 @@ struct Running {
   std::size_t zeroed = 0;
 };
 
-// The poses and scales of the given starts, as SegmentEnergies takes them.
-void batch(const std::vector<Running>& runs, const std::vector<std::size_t>& which,
-           std::vector<std::array<float, 16>>& poses, std::vector<float>& scales) {
-  poses.clear();
-  scales.clear();
+// The poses and scales of the given starts as SegmentEnergies takes them, and for
+// PoseLayout::CorrectedHand the geometric terms' own poses (else empty).
+struct Batch {
+  std::vector<std::array<float, 16>> poses, geometry_poses;
+  std::vector<float> scales;
+};
+
+Batch batch(const std::vector<Running>& runs, const std::vector<std::size_t>& which) {
+  Batch b;
   for (std::size_t k : which) {
-    const auto m = runs[k].params.matrices();
-    poses.insert(poses.end(), m.begin(), m.end());
-    scales.push_back(float(runs[k].params.scale()));
+    const PoseParameters& p = runs[k].params;
+    const auto m = p.matrices();
+    b.poses.insert(b.poses.end(), m.begin(), m.end());
+    if (p.layout() == PoseLayout::CorrectedHand) {
+      const auto g = p.geometry_matrices();
+      b.geometry_poses.insert(b.geometry_poses.end(), g.begin(), g.end());
+    }
+    b.scales.push_back(float(p.scale()));
   }
+  return b;
 }
 
 // The smoothness term of batch entry `a` (0 without one), its gradient added into `grad`.
@@ -52,14 +62,15 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
   std::vector<Running> runs;
   std::uint32_t T = 0;
   for (const SegmentStart& s : starts) {
-    if (!s.per_frame.empty() && settings.layout != PoseLayout::PerFrame)
+    if (!s.per_frame.empty() && settings.layout == PoseLayout::Shared)
       fail_input("segment solver: start '" + s.source +
                  "' has a pose per frame, but the segment shares one pose");
     const PoseParameters p =
         s.per_frame.empty()
             ? PoseParameters(settings.layout, energies.frames(), s.T_frame_from_object, s.scale,
                              settings.optimise_scale)
-            : PoseParameters(energies.frames(), s.per_frame, s.scale, settings.optimise_scale);
+            : PoseParameters(settings.layout, energies.frames(), s.per_frame, s.scale,
+                             settings.optimise_scale);
     T = p.frames();
     runs.push_back({p, Adam(std::size_t(p.values().size()), settings.adam), p.values()});
   }
@@ -71,8 +82,6 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
   coarse_weights.geometry.stable_grasp_weight *= coarse.geometry_scale;
   coarse_weights.geometry.physical_weight *= coarse.geometry_scale;
 
-  std::vector<std::array<float, 16>> poses;
-  std::vector<float> scales;
   for (int step = 0; step < settings.iterations; ++step) {
     const bool is_coarse = coarse.energies && step < coarse.steps;
     SegmentEnergies& E = is_coarse ? *coarse.energies : energies;
@@ -89,8 +98,8 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
           settings.prune_after == 0
               ? settings.keep
               : std::max(settings.keep, (active.size() + kPruneShare - 1) / kPruneShare);
-      batch(runs, active, poses, scales);
-      const std::vector<double> ious = E.ious(poses, scales);
+      const Batch b = batch(runs, active);
+      const std::vector<double> ious = E.ious(b.poses, b.scales);
       std::vector<std::pair<double, std::size_t>> ranked;
       for (std::size_t a = 0; a < active.size(); ++a) {
         double iou = 0;
@@ -107,17 +116,22 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
       }
       std::sort(active.begin(), active.end());
     }
-    batch(runs, active, poses, scales);
+    const Batch b = batch(runs, active);
     const double along = settings.iterations > 1 ? double(step) / (settings.iterations - 1) : 1;
     E.set_sigma(
         float(settings.sigma_start * std::pow(settings.sigma_end / settings.sigma_start, along)) *
         (is_coarse ? coarse.sigma_scale : 1.0f));
-    const SegmentEvaluation e = E.evaluate(poses, scales, weights);
+    const SegmentEvaluation e = E.evaluate(b.poses, b.scales, weights, b.geometry_poses);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t a = 0; a < active.size(); ++a) {
       Running& r = runs[active[a]];
       std::vector<PoseGradient> grad(e.grad.begin() + a * T, e.grad.begin() + (a + 1) * T);
-      const double total = e.total[a] + smoothness(settings, poses, scales, a, T, grad);
+      const std::span<const PoseGradient> geometry_grad =
+          e.geometry_grad.empty() ? std::span<const PoseGradient>()
+                                  : std::span(e.geometry_grad).subspan(a * T, T);
+      const double smooth = smoothness(settings, b.poses, b.scales, a, T, grad);
+      Eigen::VectorXd g = r.params.gradient(grad, geometry_grad);
+      const double total = e.total[a] + smooth + r.params.correction_prior(settings.correction, g);
       if (!std::isfinite(total)) {
         r.diverged = true;
         r.params.values() = r.last_valid;
@@ -126,7 +140,6 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
       best = std::min(best, total);
       ++r.steps;
       r.last_valid = r.params.values();
-      const Eigen::VectorXd g = r.params.gradient(grad);
       r.zeroed += r.adam.step(r.params.values(), g);
       if (!r.params.valid()) {
         r.diverged = true;
@@ -138,24 +151,30 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
 
   std::vector<std::size_t> all(runs.size());
   for (std::size_t k = 0; k < runs.size(); ++k) all[k] = k;
-  batch(runs, all, poses, scales);
+  const Batch b = batch(runs, all);
   energies.set_sigma(settings.sigma_end);
-  const SegmentEvaluation e = energies.evaluate(poses, scales, settings.weights);
-  const std::vector<double> ious = energies.ious(poses, scales);
+  const SegmentEvaluation e =
+      energies.evaluate(b.poses, b.scales, settings.weights, b.geometry_poses);
+  const std::vector<double> ious = energies.ious(b.poses, b.scales);
   std::vector<SolvedStart> out;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     SolvedStart s;
     s.source = starts[k].source;
     s.preference = starts[k].preference;
-    for (std::uint32_t t = 0; t < T; ++t) s.poses.push_back(runs[k].params.pose(t));
+    const PoseParameters& p = runs[k].params;
+    for (std::uint32_t t = 0; t < T; ++t) s.poses.push_back(p.pose(t));
+    if (p.layout() == PoseLayout::CorrectedHand)
+      for (std::uint32_t t = 0; t < T; ++t) s.hand_corrections.push_back(p.correction(t));
     s.scale = runs[k].params.scale();
     s.mask = e.mask[k];
     s.stable_grasp = e.stable_grasp[k];
     s.push = e.push[k];
     s.pull = e.pull[k];
     std::vector<PoseGradient> unused(T);
-    s.smoothness = smoothness(settings, poses, scales, k, T, unused);
-    s.total = e.total[k] + s.smoothness;
+    s.smoothness = smoothness(settings, b.poses, b.scales, k, T, unused);
+    Eigen::VectorXd unused_values = Eigen::VectorXd::Zero(p.values().size());
+    s.hand_prior = p.correction_prior(settings.correction, unused_values);
+    s.total = e.total[k] + s.smoothness + s.hand_prior;
     for (std::uint32_t t = 0; t < T; ++t) s.iou += ious[k * T + t] / T;
     s.diverged = runs[k].diverged;
     s.dropped = runs[k].dropped;

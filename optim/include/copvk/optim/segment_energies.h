@@ -45,8 +45,11 @@ struct SegmentEvaluation {
   // Per initialisation, summed over frames, weights included.
   std::vector<double> mask, stable_grasp, push, pull, total;
   std::vector<float> mask_per_view;  // K x T, E_mask of each image
-  // K x T: d total / d T_frame_from_object of pose (k, t), and its share of d total / d s_k.
+  // K x T: d total / d T_frame_from_object of pose (k, t), and its share of d total / d s_k;
+  // E_mask's alone where the geometric terms were given their own poses.
   std::vector<PoseGradient> grad;
+  // K x T, where the geometric terms were given their own poses: their gradient at those.
+  std::vector<PoseGradient> geometry_grad;
 };
 
 class SegmentEnergies {
@@ -61,9 +64,12 @@ class SegmentEnergies {
   std::uint32_t frames() const;  // T of the segment set, 0 before
   // The soft silhouette's blur (px^2) of later evaluations.
   void set_sigma(float sigma_px);
-  // `poses`: K x T T_frame_from_object, row-major, (k, t) at k T + t; `scales`: K.
+  // `poses`: K x T T_frame_from_object, row-major, (k, t) at k T + t; `scales`: K. Where
+  // `geometry_poses` (K x T) are given, the hand-object terms see the object there instead
+  // (PoseLayout::CorrectedHand), the masks at `poses`.
   SegmentEvaluation evaluate(std::span<const std::array<float, 16>> poses,
-                             std::span<const float> scales, const SegmentWeights& weights = {});
+                             std::span<const float> scales, const SegmentWeights& weights = {},
+                             std::span<const std::array<float, 16>> geometry_poses = {});
   // K x T: SPEC.md's occlusion-aware IoU of each view (S > 0.5 against its crop's labels).
   std::vector<double> ious(std::span<const std::array<float, 16>> poses,
                            std::span<const float> scales);

@@ -48,15 +48,20 @@ struct SolverSettings {
   std::size_t keep = 0;
   // HOMan's temporal term, added to the energies where set (the HOMan baseline).
   std::optional<TemporalSmoothness> smoothness;
+  // The prior on the hand's corrections (PoseLayout::CorrectedHand).
+  HandCorrectionPrior correction;
 };
 
 struct SolvedStart {
   std::string source;
   int preference = 0;                    // the start's
   std::vector<Eigen::Isometry3d> poses;  // T, T_frame_from_object
+  // PoseLayout::CorrectedHand: frame t's correction of the hand's pose, in the hand frame (T;
+  // empty for the other layouts).
+  std::vector<Eigen::Isometry3d> hand_corrections;
   double scale = 1;
   // At the returned poses, weights included, summed over the T frames.
-  double mask = 0, stable_grasp = 0, push = 0, pull = 0, smoothness = 0, total = 0;
+  double mask = 0, stable_grasp = 0, push = 0, pull = 0, smoothness = 0, hand_prior = 0, total = 0;
   double iou = 0;  // mean over the T frames
   // The parameters stopped being usable (non-finite, a rotation that cannot be rebuilt, a
   // non-positive scale); the poses are the last usable ones.
