@@ -21,6 +21,7 @@ add_library(copvk_optim STATIC
   src/temporal_smoothness.cpp
   src/mesh_symmetry.cpp
   src/mesh_simplification.cpp
+  src/palm_frame.cpp
   src/resting_poses.cpp)
 add_library(copvk::optim ALIAS copvk_optim)
 target_include_directories(copvk_optim PUBLIC

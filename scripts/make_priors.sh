@@ -2,8 +2,8 @@
 # Regenerates assets/priors/epic_synth_priors.json, the shipped stable-grasp priors
 # (docs/format.md, "Stable-grasp priors"): for each of the 9 EPIC-HIT categories and each hand,
 # noise-free `copvk synth` bundles of the category's real CAD template, the first 12 seeds that
-# generate, clustered by `copvk priors`. Deterministic: the same binary on the same kind of
-# Vulkan device writes the same file.
+# generate, clustered by `copvk priors` in the palm frame. Deterministic: the same binary on the
+# same kind of Vulkan device writes the same file.
 # Usage: scripts/make_priors.sh [COPVK_BINARY] [EPIC_OBJECTS_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,9 +11,6 @@ copvk=${1:-build/apps/copvk/copvk}
 objects=${2:-../shared/data/objects/epic}
 seeds_per_group=12
 output=assets/priors/epic_synth_priors.json
-hand_frame="copvk's own hand's wrist frame, as copvk synth writes hands.<side>.T_camera_from_hand: \
-metres, origin at the wrist joint; right hand +x toward the middle finger's MCP, -z the palm \
-normal, thumb on +y; the left hand its mirror across the x-z plane (y negated)"
 
 [ -d "$objects" ] || { echo "make_priors.sh: $objects: no EPIC CAD templates there" >&2; exit 2; }
 work=$(mktemp -d)
@@ -41,4 +38,4 @@ for category in bottle bowl can cup glass mug pan plate saucepan; do
   done
 done
 mkdir -p "$(dirname "$output")"
-"$copvk" priors "${bundles[@]}" -o "$output" --hand-frame "$hand_frame"
+"$copvk" priors "${bundles[@]}" -o "$output" --frame palm

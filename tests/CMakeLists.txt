@@ -43,7 +43,8 @@ set(copvk_test_files
   test_temporal_smoothness.cpp
   test_mesh_symmetry.cpp
   test_mesh_simplification.cpp
-  test_resting_poses.cpp)
+  test_resting_poses.cpp
+  test_palm_frame.cpp)
 add_executable(copvk_tests
   test_main.cpp
   support/test_context.cpp

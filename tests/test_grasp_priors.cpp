@@ -181,6 +181,7 @@ TEST_CASE("priors file: written priors read back the same", "[priors]") {
   CHECK(dir.entries() == std::vector<std::string>{"priors.json"});
   const auto read = cop::read_grasp_priors(file);
   CHECK(read.hand_frame == written.hand_frame);
+  CHECK(read.frame == written.frame);
   CHECK(read.warnings.empty());
   REQUIRE(read.sets.size() == written.sets.size());
   for (std::size_t s = 0; s < read.sets.size(); ++s) {
@@ -196,6 +197,12 @@ TEST_CASE("priors file: written priors read back the same", "[priors]") {
       CHECK(a.pose.translation == b.pose.translation);
     }
   }
+  CHECK(cop::grasp_priors_json(written)["copvk_priors"] == 1.1);
+  auto in_hand = written;
+  in_hand.frame = cop::PriorFrame::Hand;
+  CHECK(cop::grasp_priors_json(in_hand)["copvk_priors"] == 1);
+  cop::write_grasp_priors(file, in_hand);
+  CHECK(cop::read_grasp_priors(file).frame == cop::PriorFrame::Hand);
   const auto mug = cop::find_grasp_priors(read, "mug", "right");
   REQUIRE(mug);
   CHECK(mug->size() == 2);
@@ -208,6 +215,10 @@ TEST_CASE("priors file: malformed files are rejected, naming the file and the JS
   test::TempDir dir;
   const auto file = dir.write("p.json", kGood);
   CHECK(cop::read_grasp_priors(file).sets.size() == 1);
+  // Format 1.0 has no frame: the bundles' hand frames.
+  CHECK(cop::read_grasp_priors(file).frame == cop::PriorFrame::Hand);
+  dir.write("p.json", with("\"hand_frame\"", "\"frame\": \"palm\", \"hand_frame\""));
+  CHECK(cop::read_grasp_priors(file).frame == cop::PriorFrame::Palm);
   const auto rejects = [&](const std::string& content, const std::string& expected) {
     dir.write("p.json", content);
     const std::string message = test::error_message([&] { cop::read_grasp_priors(file); });
@@ -217,6 +228,8 @@ TEST_CASE("priors file: malformed files are rejected, naming the file and the JS
   rejects("{\"copvk_priors\": 1,", "not valid JSON");
   rejects(with("\"copvk_priors\": 1", "\"copvk_priors\": 2"),
           "copvk_priors: format version 2 is not supported");
+  rejects(with("\"hand_frame\"", "\"frame\": \"wrist\", \"hand_frame\""),
+          "frame: expected \"palm\" or \"hand\", got the string \"wrist\"");
   rejects(with("\"right\"", "\"middle\""),
           "priors[0].hand: expected \"left\" or \"right\", got the string \"middle\"");
   rejects(with("0,1,0,0, 0,0,1", "0,2,0,0, 0,0,1"),
@@ -240,7 +253,8 @@ TEST_CASE("priors file: malformed files are rejected, naming the file and the JS
 
 TEST_CASE("priors file: the shipped EPIC priors load, 9 categories x 2 hands", "[priors]") {
   const auto priors = cop::read_grasp_priors("assets/priors/epic_synth_priors.json");
-  CHECK_THAT(priors.hand_frame, Contains("wrist"));
+  CHECK(priors.frame == cop::PriorFrame::Palm);
+  CHECK_THAT(priors.hand_frame, Contains("palm"));
   CHECK(priors.warnings.empty());
   std::set<std::string> categories;
   for (const auto& c :
@@ -256,8 +270,8 @@ TEST_CASE("priors file: the shipped EPIC priors load, 9 categories x 2 hands", "
         const Eigen::Matrix3d& r = p.pose.rotation;
         CHECK((r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-9);
         CHECK(r.determinant() == Approx(1));
-        // Held: the object's origin within half a metre of the wrist (a pan's, held by the
-        // handle, is 0.44 m away).
+        // Held: the object's origin within half a metre of the palm (a pan's, held by the
+        // handle, is 0.44 m from the wrist).
         CHECK(p.pose.translation.norm() < 0.5);
       }
     }

@@ -40,8 +40,16 @@ class PriorsReader {
       f_.problem("copvk_priors", "format version " + doc["copvk_priors"].dump() +
                                      " is not supported; this " + "copvk reads version 1 (1.x)");
     problems_.throw_if_any(title);
-    f_.unknown_members(doc, "", {"copvk_priors", "hand_frame", "priors"}, out_.warnings);
+    f_.unknown_members(doc, "", {"copvk_priors", "frame", "hand_frame", "priors"}, out_.warnings);
     if (const auto s = f_.string(doc, "hand_frame", "")) out_.hand_frame = *s;
+    out_.frame = PriorFrame::Hand;
+    if (doc.contains("frame"))
+      if (const auto s = f_.string(doc, "frame", "")) {
+        if (*s == "palm")
+          out_.frame = PriorFrame::Palm;
+        else if (*s != "hand")
+          f_.problem("frame", "expected \"palm\" or \"hand\", got " + hit::describe(doc["frame"]));
+      }
     const json* sets = f_.member(doc, "priors", "", true);
     if (sets && !sets->is_array())
       f_.problem("priors",
@@ -152,7 +160,11 @@ json grasp_priors_json(const GraspPriors& priors) {
     sets.push_back(
         {{"category", s.category}, {"hand", s.hand}, {"samples", s.samples}, {"poses", poses}});
   }
-  return {{"copvk_priors", 1}, {"hand_frame", priors.hand_frame}, {"priors", sets}};
+  const bool palm = priors.frame == PriorFrame::Palm;
+  return {{"copvk_priors", palm ? json(1.1) : json(1)},
+          {"frame", palm ? "palm" : "hand"},
+          {"hand_frame", priors.hand_frame},
+          {"priors", sets}};
 }
 
 void write_grasp_priors(const fs::path& file, const GraspPriors& priors) {

@@ -18,7 +18,13 @@ struct GraspPriorSet {
   std::vector<GraspPrior> poses;  // largest cluster first
 };
 
+// The hand frame the priors' poses are in: the palm frame of copvk/optim/palm_frame.h, which
+// every hand model with contact regions shares, or the frame of the bundles' T_camera_from_hand
+// (each hand model's own wrist convention; format 1.0's only frame).
+enum class PriorFrame { Palm, Hand };
+
 struct GraspPriors {
+  PriorFrame frame = PriorFrame::Palm;
   std::string hand_frame;  // what the hand frame of T_hand_from_object is, in words
   std::vector<GraspPriorSet> sets;
   std::vector<std::string> warnings;  // members the reader does not know

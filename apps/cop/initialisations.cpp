@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "copvk/optim/grasp_priors.h"
+#include "copvk/optim/palm_frame.h"
 #include "copvk/optim/resting_poses.h"
 #include "hit/eigen_pose.h"
 
@@ -173,12 +175,40 @@ Eigen::Vector3d palm_centre(const SegmentInput& in) {
   return n ? Eigen::Vector3d(sum / double(n)) : Eigen::Vector3d::Zero();
 }
 
+std::optional<Eigen::Isometry3d> segment_palm_frame(const HandContacts& h) {
+  const std::size_t C = h.contacts();
+  Eigen::Matrix3d rotations = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d origins = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (std::uint32_t t = 0; t < h.frames; ++t)
+    if (const auto f = palm_frame(std::span(h.positions).subspan(t * C * 3, C * 3),
+                                  std::span(h.normals).subspan(t * C * 3, C * 3), h.region_offsets,
+                                  h.fingertip_regions)) {
+      rotations += f->linear();
+      origins += f->translation();
+      ++n;
+    }
+  if (n == 0) return std::nullopt;
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = nearest_rotation(rotations);
+  out.translation() = origins / double(n);
+  return out;
+}
+
 std::vector<SegmentStart> stable_starts(const GraspPriors* priors, const std::string& category,
                                         const std::string& hand, const SegmentInput& in,
                                         const Eigen::Vector3d& object_centre, double scale,
                                         std::size_t spread) {
   std::optional<std::vector<GraspPrior>> found;
   if (priors) found = find_grasp_priors(*priors, category, hand);
+  Eigen::Isometry3d hand_from_prior = Eigen::Isometry3d::Identity();
+  if (found && priors->frame == PriorFrame::Palm) {
+    const auto palm = segment_palm_frame(*in.energies.hand);
+    if (palm)
+      hand_from_prior = *palm;
+    else
+      found.reset();  // no palm to place them on: the spread instead
+  }
   const std::vector<GraspPrior> poses =
       found ? *found : fallback_grasps(scale * object_centre, palm_centre(in), spread);
   std::vector<SegmentStart> out;
@@ -186,6 +216,7 @@ std::vector<SegmentStart> stable_starts(const GraspPriors* priors, const std::st
     SegmentStart s;
     s.T_frame_from_object.linear() = poses[i].pose.rotation;
     s.T_frame_from_object.translation() = poses[i].pose.translation;
+    if (found) s.T_frame_from_object = hand_from_prior * s.T_frame_from_object;
     s.scale = scale;
     s.source = (found ? "prior " : "spread ") + std::to_string(i);
     out.push_back(s);

@@ -65,8 +65,14 @@ std::vector<SegmentStart> static_starts(const hit::Bundle& bundle, const Segment
 // over the segment's frames.
 Eigen::Vector3d palm_centre(const SegmentInput& input);
 
-// Stable grasps: the priors for (category, hand) where `priors` has them, else `spread`
-// rotations spread over SO(3) with the object's centre at the palm centre.
+// The hand's palm frame (copvk/optim/palm_frame.h) over a hand segment's frames, T_hand_from_palm:
+// the chordal mean of the frames' rotations and the mean of their origins; nullopt where no
+// frame's regions define one.
+std::optional<Eigen::Isometry3d> segment_palm_frame(const HandContacts& hand);
+
+// Stable grasps: the priors for (category, hand) where `priors` has them (in the palm frame,
+// moved into the segment's hand frame through segment_palm_frame), else `spread` rotations
+// spread over SO(3) with the object's centre at the palm centre.
 std::vector<SegmentStart> stable_starts(const GraspPriors* priors, const std::string& category,
                                         const std::string& hand, const SegmentInput& input,
                                         const Eigen::Vector3d& object_centre, double scale,

@@ -9,9 +9,7 @@
 #include "hit/frame_crop.h"
 
 namespace copvk::cop {
-namespace {
 
-// The hand's contact regions over the sampled frames, in the hand frame.
 HandContacts hand_contacts(const hit::HandTrack& hand, const std::vector<std::size_t>& frames,
                            const std::vector<Eigen::Isometry3d>& camera_from_hand) {
   HandContacts out;
@@ -43,8 +41,6 @@ HandContacts hand_contacts(const hit::HandTrack& hand, const std::vector<std::si
   }
   return out;
 }
-
-}  // namespace
 
 std::optional<Eigen::Isometry3d> camera_from_segment_frame(const hit::Bundle& b,
                                                            const hit::Segment& s, std::size_t i) {

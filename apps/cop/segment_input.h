@@ -20,6 +20,11 @@ struct SegmentInput {
   SegmentFrames energies;                            // for SegmentEnergies::set_segment
 };
 
+// The hand's contact regions at bundle frames `frames`, in the hand frame (camera_from_hand[t]
+// the hand's pose at frames[t]), with their angle-weighted normals.
+HandContacts hand_contacts(const hit::HandTrack& hand, const std::vector<std::size_t>& frames,
+                           const std::vector<Eigen::Isometry3d>& camera_from_hand);
+
 // The segment's frames with an object mask and, for hand segments, a detection of the hand.
 std::vector<std::size_t> valid_frames(const hit::Bundle& bundle, const hit::Segment& segment);
 

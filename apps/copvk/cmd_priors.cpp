@@ -5,8 +5,10 @@
 
 #include "commands.h"
 #include "cop/grasp_priors_file.h"
+#include "cop/segment_input.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/grasp_priors.h"
+#include "copvk/optim/palm_frame.h"
 #include "hit/bundle.h"
 #include "hit/eigen_pose.h"
 #include "interrupt.h"
@@ -17,10 +19,12 @@ namespace {
 using Group = std::pair<std::string, std::string>;  // category, hand
 
 // The ground-truth T_hand_from_object, by hand side, of every frame of the bundle's stable
-// segments that sees the segment's hand and has the object's ground truth. The exact camera
-// where the bundle has it, else the frame's; without either the camera frame is the world
-// frame.
-std::map<std::string, std::vector<ObjectInHand>> stable_grasp_samples(const hit::Bundle& b) {
+// segments that sees the segment's hand and has the object's ground truth; in the palm frame
+// (copvk/optim/palm_frame.h), T_palm_from_object, where `palm` (frames whose hand regions
+// define no palm are left out). The exact camera where the bundle has it, else the frame's;
+// without either the camera frame is the world frame.
+std::map<std::string, std::vector<ObjectInHand>> stable_grasp_samples(const hit::Bundle& b,
+                                                                      bool palm) {
   if (!b.ground_truth || b.ground_truth->T_world_from_object.empty())
     fail_input(b.directory.string() + ": no ground_truth.T_world_from_object to make priors from");
   const auto& gt = *b.ground_truth;
@@ -39,8 +43,15 @@ std::map<std::string, std::vector<ObjectInHand>> stable_grasp_samples(const hit:
                                : b.frames[i].T_world_from_camera;
       const Eigen::Isometry3d world_camera =
           camera ? hit::isometry(*camera) : Eigen::Isometry3d::Identity();
-      const Eigen::Isometry3d hand_object = hit::isometry(*camera_hand).inverse() *
-                                            world_camera.inverse() * hit::isometry(*world_object);
+      Eigen::Isometry3d hand_object = hit::isometry(*camera_hand).inverse() *
+                                      world_camera.inverse() * hit::isometry(*world_object);
+      if (palm) {
+        const HandContacts h = cop::hand_contacts(hand, {i}, {hit::isometry(*camera_hand)});
+        const auto hand_palm =
+            palm_frame(h.positions, h.normals, h.region_offsets, h.fingertip_regions);
+        if (!hand_palm) continue;
+        hand_object = hand_palm->inverse() * hand_object;
+      }
       out[*s.hand].push_back({hand_object.linear(), hand_object.translation()});
     }
   }
@@ -48,7 +59,8 @@ std::map<std::string, std::vector<ObjectInHand>> stable_grasp_samples(const hit:
   if (out.empty())
     fail_input(b.directory.string() +
                ": no frame of its stable segments sees the segment's hand and has the object's "
-               "ground truth");
+               "ground truth" +
+               (palm ? std::string(" and a hand whose contact regions define a palm frame") : ""));
   return out;
 }
 
@@ -68,21 +80,26 @@ void add_priors_command(CLI::App& app) {
   auto bundles = std::make_shared<std::vector<std::string>>();
   auto output = std::make_shared<std::string>();
   auto k = std::make_shared<std::size_t>(10);
-  auto hand_frame =
-      std::make_shared<std::string>("the frame of the bundles' hands.<side>.T_camera_from_hand");
+  auto frame = std::make_shared<std::string>("palm");
+  auto hand_frame = std::make_shared<std::string>();
   cmd->add_option("BUNDLE", *bundles, "HIT bundles with ground truth and stable segments")
       ->required();
   cmd->add_option("-o,--output", *output, "Priors file to write (JSON)")->required();
   cmd->add_option("--k", *k, "Clusters per category and hand")->check(CLI::Range(1, 1000));
+  cmd->add_option("--frame", *frame,
+                  "Hand frame of the poses: palm (from the hands' contact regions, the same for "
+                  "every hand model) or hand (the bundles' T_camera_from_hand)")
+      ->check(CLI::IsMember({"palm", "hand"}));
   cmd->add_option("--hand-frame", *hand_frame,
                   "What the hand frame is, in words, recorded in the file");
-  cmd->callback([bundles, output, k, hand_frame] {
+  cmd->callback([bundles, output, k, frame, hand_frame] {
+    const bool palm = *frame == "palm";
     std::map<Group, std::vector<ObjectInHand>> samples;
     std::map<Group, std::size_t> bundle_counts;
     for (const std::string& path : *bundles) {
       stop_if_interrupted();
       const hit::Bundle b = hit::load_bundle(path);
-      for (auto& [side, list] : stable_grasp_samples(b)) {
+      for (auto& [side, list] : stable_grasp_samples(b, palm)) {
         const Group group{b.object.category, side};
         auto& all = samples[group];
         all.insert(all.end(), list.begin(), list.end());
@@ -90,7 +107,14 @@ void add_priors_command(CLI::App& app) {
       }
     }
     cop::GraspPriors priors;
-    priors.hand_frame = *hand_frame;
+    priors.frame = palm ? cop::PriorFrame::Palm : cop::PriorFrame::Hand;
+    priors.hand_frame =
+        !hand_frame->empty() ? *hand_frame
+        : palm ? "the palm frame of the hands' contact regions (docs/format.md): origin at the "
+                 "mean of the palm regions' centroids, z the normal of the plane fitted to "
+                 "them (out of the palm), x toward the mean of the fingertip regions' "
+                 "centroids"
+               : "the frame of the bundles' hands.<side>.T_camera_from_hand";
     for (auto& [group, list] : samples) {
       stop_if_interrupted();
       cop::GraspPriorSet set{group.first, group.second, list.size(), cluster_grasps(list, *k)};

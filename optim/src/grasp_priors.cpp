@@ -120,13 +120,6 @@ Clustering lloyd(const std::vector<Sample>& samples, std::vector<Vector3d> centr
   return out;
 }
 
-Eigen::Matrix3d project_to_rotation(const Eigen::Matrix3d& m) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
-  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
-  return svd.matrixU() * d * svd.matrixV().transpose();
-}
-
 // Super-Fibonacci unit quaternions (Alexa 2022): s_i = i + 1/2, r = sqrt(s/n),
 // R = sqrt(1 - s/n), angles 2 pi s / sqrt(2) and 2 pi s / psi with psi^4 = psi + 4.
 std::vector<Eigen::Vector4d> super_fibonacci(std::size_t n) {
@@ -182,6 +175,13 @@ std::vector<Eigen::Vector4d> spread_apart(std::vector<Eigen::Vector4d> q) {
 
 }  // namespace
 
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
+  return svd.matrixU() * d * svd.matrixV().transpose();
+}
+
 double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle();
 }
@@ -212,7 +212,7 @@ std::vector<GraspPrior> cluster_grasps(std::span<const ObjectInHand> in, std::si
   std::vector<std::size_t> order;
   for (std::size_t c = 0; c < k; ++c) {
     if (priors[c].members == 0) continue;
-    priors[c].pose.rotation = project_to_rotation(rotation_sums[c]);
+    priors[c].pose.rotation = nearest_rotation(rotation_sums[c]);
     priors[c].pose.translation /= double(priors[c].members);
     order.push_back(c);
   }

@@ -20,6 +20,9 @@ struct GraspPrior {
   std::size_t members = 0;  // samples in its cluster; 0 for a fallback prior
 };
 
+// The rotation nearest m in the Frobenius norm (a sum of rotations: their chordal mean).
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m);
+
 // The geodesic angle between two rotations, radians in [0, pi].
 double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
