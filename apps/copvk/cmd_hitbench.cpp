@@ -31,7 +31,8 @@ const char* kSharedTimelines = "../shared/data/timelines/epic_hit.json";
 
 struct HitbenchArgs {
   std::string out = "hitbench", methods = "cop,cop-noprop,dynamic,rigid,homan", noise = "low",
-              objects = "default", timelines = "default", priors = "default", device;
+              objects = "default", timelines = "default", priors = "default", device,
+              object_frame = "as-given", world_up = "z";
   hitbench::BenchSetOptions set;
   SolverOptions solver;
 };
@@ -83,6 +84,13 @@ void add_hitbench_command(CLI::App& app) {
   cmd->add_option("--timelines", a->timelines,
                   std::string("Published timelines to draw shapes from (default ") +
                       kSharedTimelines + " where present; '' for the generator's default)");
+  cmd->add_option("--object-frame", a->object_frame,
+                  "as-given, or random: every mesh written in a random frame, the truth with it "
+                  "(the shipped priors then fit no mesh: give --priors '')")
+      ->check(CLI::IsMember({"as-given", "random"}));
+  cmd->add_option("--world-up", a->world_up,
+                  "z, or random: every world turned at random, world.up saying where up went")
+      ->check(CLI::IsMember({"z", "random"}));
   cmd->add_option("--priors", a->priors,
                   "Stable-grasp priors (default: the shipped ones with CAD templates, the SO(3) "
                   "spread with generated objects)");
@@ -95,6 +103,8 @@ void add_hitbench_command(CLI::App& app) {
     set.noise = synth::parse_noise_level(a->noise);
     set.objects = data_path("--objects", a->objects, kSharedObjects);
     set.timelines = data_path("--timelines", a->timelines, kSharedTimelines);
+    set.random_object_frame = a->object_frame == "random";
+    set.random_world_up = a->world_up == "random";
     std::optional<cop::GraspPriors> priors;
     const std::string priors_file =
         a->priors == "default" ? (set.objects ? COPVK_DEFAULT_PRIORS : "") : a->priors;
@@ -178,6 +188,8 @@ void add_hitbench_command(CLI::App& app) {
                      {"image_scale", set.image_scale},
                      {"objects", set.objects ? set.objects->string() : ""},
                      {"timelines", set.timelines ? set.timelines->string() : ""},
+                     {"object_frame", a->object_frame},
+                     {"world_up", a->world_up},
                      {"priors", priors_file},
                      {"device", context.device_info().name}});
     const std::string markdown = hitbench::bench_markdown(hits, results, line.str());

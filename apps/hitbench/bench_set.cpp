@@ -28,6 +28,8 @@ std::vector<BenchHit> generate_bench_set(
     s.frames = o.frames;
     s.image_scale = o.image_scale;
     s.timeline_from = o.timelines;
+    s.random_object_frame = o.random_object_frame;
+    s.random_world_up = o.random_world_up;
     if (o.objects) {
       s.object_mesh = *o.objects / (hit.category + ".obj");
       if (!std::filesystem::exists(*s.object_mesh))

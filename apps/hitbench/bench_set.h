@@ -26,6 +26,9 @@ struct BenchSetOptions {
   double image_scale = 0.5;
   std::optional<std::filesystem::path> objects;    // CATEGORY.obj, metres
   std::optional<std::filesystem::path> timelines;  // EPIC-HIT or HOT3D-HIT
+  // Conditions of `copvk synth`: each mesh written in a random frame (the truth with it), the
+  // world turned at random (world.up saying where up went).
+  bool random_object_frame = false, random_world_up = false;
 };
 
 struct BenchHit {
