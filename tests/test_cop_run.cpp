@@ -258,6 +258,29 @@ TEST_CASE("COP prefers the steadier start between near-equal fits", "[cop]") {
   CHECK(cop::choose_start(s, cop::Select::Mask, reason) == 1);
 }
 
+TEST_CASE("COP prefers the smaller hand correction between near-equal fits", "[cop]") {
+  // The HOT3D sample's mouse: the grasp turned 169 degrees fitted at IoU 0.936 with corrections
+  // costing 0.106, the true one at 0.932 with 0.045.
+  cop::SolvedSegment s;
+  s.starts.resize(3);
+  s.starts[0].iou = 0.936;
+  s.starts[0].hand_prior = 0.106;
+  s.starts[1].iou = 0.932;
+  s.starts[1].hand_prior = 0.045;
+  s.starts[2].iou = 0.930;
+  s.starts[2].hand_prior = 0.200;
+  std::string reason;
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 1);
+  CHECK(reason ==
+        "mean IoU 0.932, within 0.010 of the highest (0.936), with a smaller correction of the "
+        "hand");
+  s.starts[2].preference = 1;  // a propagated start still comes first
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 2);
+  s.starts[1].iou = 0.92;  // beyond the tie: the fit decides
+  s.starts[2].iou = 0.92;
+  CHECK(cop::choose_start(s, cop::Select::Iou, reason) == 0);
+}
+
 TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:12", 5);

@@ -158,7 +158,8 @@ std::size_t choose_start(const SolvedSegment& s, Select select, std::string& rea
   if (!best) throw Error(ErrorKind::Numerical, "every initialisation diverged");
   // An upright and an upside-down mug can fit the masks to within 0.001 IoU, a prior and the
   // pose carried from the neighbour to within 0.005: between results that close, the start's
-  // preference decides.
+  // preference decides, then the smaller correction of the hand estimate (a grasp that fits
+  // only by moving the hand further is the less likely).
   const std::size_t top = *best;
   if (select == Select::Iou)
     for (std::size_t i = 0; i < s.starts.size(); ++i) {
@@ -166,13 +167,18 @@ std::size_t choose_start(const SolvedSegment& s, Select select, std::string& rea
       if (st.diverged || st.dropped != s.starts[top].dropped ||
           st.iou < s.starts[top].iou - kIouTie)
         continue;
-      if (st.preference > s.starts[*best].preference) best = i;
+      const SolvedStart& b = s.starts[*best];
+      if (st.preference > b.preference ||
+          (st.preference == b.preference && st.hand_prior < b.hand_prior))
+        best = i;
     }
   char text[128];
   if (select == Select::Iou && *best != top)
-    std::snprintf(text, sizeof text,
-                  "mean IoU %.3f, within %.3f of the highest (%.3f), from a preferred start",
-                  s.starts[*best].iou, kIouTie, s.starts[top].iou);
+    std::snprintf(text, sizeof text, "mean IoU %.3f, within %.3f of the highest (%.3f), %s",
+                  s.starts[*best].iou, kIouTie, s.starts[top].iou,
+                  s.starts[*best].preference > s.starts[top].preference
+                      ? "from a preferred start"
+                      : "with a smaller correction of the hand");
   else if (select == Select::Iou)
     std::snprintf(text, sizeof text, "highest mean IoU (%.3f)", s.starts[*best].iou);
   else
