@@ -2,6 +2,8 @@
 // tool would, then a corpus of broken ones, each rejected with file, JSON path and expectation.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -174,7 +176,13 @@ TEST_CASE("HIT bundle: broken bundles name the file, the JSON path and what was 
        [](HitFixture& f) {
          io::write_gray_image(f.dir / "masks/102.png", 32, 48, std::vector<float>(32 * 48, 1.0f));
        },
-       {"frames[2].object_mask", "102.png is 32x48; expected the camera's 64x48"}},
+       {"frames[2].object_mask", "102.png: is 32x48; expected the camera's 64x48"}},
+      {"frame image of the wrong size, found before any optimisation",
+       [](HitFixture& f) {
+         io::write_gray_image(f.dir / "masks/frame1.png", 30, 48, std::vector<float>(30 * 48));
+         f.doc["frames"][1]["image"] = "masks/frame1.png";
+       },
+       {"frames[1].image", "frame1.png: is 30x48; expected the camera's 64x48"}},
       {"occluder of the wrong size",
        [](HitFixture& f) {
          f.doc["frames"][3]["camera"] = {{"width", 80}, {"height", 48}, {"fx", 60},
@@ -342,4 +350,34 @@ TEST_CASE("HIT bundle: files that are not bundles", "[hit][errors]") {
   dir.write("hit.json", "[1, 2]");
   CHECK_THAT(error_message([&] { hit::load_bundle(dir.path()); }),
              Contains("expected a JSON object, got an array of 2"));
+}
+
+TEST_CASE("hit bundle: a hostile hit.json fails cleanly, naming the file", "[hit][hostile]") {
+  TempDir dir;
+  const auto file = dir / "hit.json";
+  const auto refuses = [&](const std::string& expected) {
+    const std::string message = error_message([&] { hit::load_bundle(dir.path()); });
+    CHECK_THAT(message, Contains(file.string()) && Contains(expected));
+    CHECK(message.size() < 400);  // no file contents quoted
+  };
+  SECTION("a FIFO, which would block a read forever") {
+    REQUIRE(mkfifo(file.c_str(), 0600) == 0);
+    refuses("is a FIFO");
+  }
+  SECTION("a directory") {
+    std::filesystem::create_directory(file);
+    refuses("is a directory");
+  }
+  SECTION("a number beyond a double, beside a long string") {
+    write_text(file, "{\"copvk_hit\": 1e400, \"name\": \"" + std::string(200000, 'x') + "\"}");
+    refuses("a number beyond the range of a double");
+  }
+  SECTION("a long invalid literal") {
+    write_text(file, "{\"copvk_hit\": tru" + std::string(200000, 'e') + "}");
+    refuses("invalid literal");
+  }
+  SECTION("arrays nested 100,000 deep") {
+    write_text(file, "{\"name\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+    refuses("deeper than 128 levels");
+  }
 }

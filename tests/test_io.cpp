@@ -2,6 +2,7 @@
 // here into a temporary directory.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <zlib.h>
 
 #include "copvk/engine/error.h"
 #include "io/atomic_file.h"
@@ -442,6 +445,79 @@ TEST_CASE("glTF: errors name the file", "[io]") {
   }
 }
 
+TEST_CASE("glTF: hostile files fail cleanly, naming the file", "[io][hostile]") {
+  TempDir dir;
+  const auto refuses = [&](const fs::path& file, const std::string& expected) {
+    const std::string message = error_message([&] { copvk::io::load_mesh(file); });
+    CHECK_THAT(message, Contains(file.string()) && Contains(expected));
+  };
+  SECTION("a byteOffset near 2^64 does not wrap the bounds check") {
+    GltfBuilder b = transformed_square();
+    b.doc["accessors"][0]["byteOffset"] = std::uint64_t(-8);
+    b.doc["bufferViews"][0]["byteStride"] = 12;
+    refuses(dir.write("offset.gltf", b.gltf_text()), "bytes but its bufferView has 48");
+  }
+  SECTION("a count of 2^62 + 1") {
+    GltfBuilder b = transformed_square();
+    b.doc["accessors"][0]["count"] = (std::uint64_t(1) << 62) + 1;
+    refuses(dir.write("count.gltf", b.gltf_text()), "bytes but its bufferView has 48");
+  }
+  SECTION("extras nested 100,000 deep") {
+    GltfBuilder b = transformed_square();
+    std::string text = b.gltf_text();
+    text.insert(text.size() - 1,
+                ",\"extras\": " + std::string(100000, '[') + std::string(100000, ']'));
+    refuses(dir.write("deep.gltf", text), "deeper than 128 levels");
+    GltfBuilder g = transformed_square();
+    g.doc["extras"] = nlohmann::json::array();
+    nlohmann::json* at = &g.doc["extras"];
+    for (int i = 0; i < 200; ++i) at = &at->emplace_back(nlohmann::json::array());
+    refuses(dir.write("deep.glb", g.glb_bytes()), "deeper than 128 levels");
+  }
+  SECTION("a node graph that doubles at every level") {
+    GltfBuilder b = transformed_square();
+    b.doc["nodes"] = nlohmann::json::array();
+    for (int i = 0; i < 40; ++i) b.doc["nodes"].push_back({{"children", {i + 1, i + 1}}});
+    b.doc["nodes"].push_back({{"mesh", 0}});
+    refuses(dir.write("dag.gltf", b.gltf_text()), "node 40 is reached twice");
+  }
+  SECTION("a node chain deeper than 256 levels") {
+    GltfBuilder b = transformed_square();
+    b.doc["nodes"] = nlohmann::json::array();
+    for (int i = 0; i < 300; ++i) b.doc["nodes"].push_back({{"children", {i + 1}}});
+    b.doc["nodes"].push_back({{"mesh", 0}});
+    refuses(dir.write("chain.gltf", b.gltf_text()), "at most 256 are accepted");
+  }
+  SECTION("a cycle") {
+    GltfBuilder b = transformed_square();
+    b.doc["nodes"][1]["children"] = {0};
+    refuses(dir.write("cycle.gltf", b.gltf_text()), "node 0 is reached twice");
+  }
+  SECTION("buffers outside the glTF file's folder, or not regular files") {
+    fs::create_directories(dir / "model");
+    GltfBuilder b = transformed_square();
+    dir.write("outside.bin", b.bin);
+    dir.write("model/inside.bin", b.bin);
+    const auto with_uri = [&](const std::string& uri) {
+      nlohmann::json doc = b.doc;
+      doc["buffers"] = {{{"byteLength", b.bin.size()}, {"uri", uri}}};
+      return dir.write("model/m.gltf", doc.dump());
+    };
+    CHECK(copvk::io::load_mesh(with_uri("inside.bin")).face_count() == 2);
+    refuses(with_uri("../outside.bin"), "outside the glTF file's folder");
+    refuses(with_uri("%2e%2e/outside.bin"), "m.gltf");
+    refuses(with_uri((dir / "outside.bin").string()), "glTF load failed");
+    fs::create_symlink(dir / "outside.bin", dir / "model" / "link.bin");
+    refuses(with_uri("link.bin"), "outside the glTF file's folder");
+    REQUIRE(mkfifo((dir / "model" / "fifo.bin").c_str(), 0600) == 0);
+    refuses(with_uri("fifo.bin"), "is a FIFO");
+  }
+  SECTION("the glTF file itself a FIFO") {
+    REQUIRE(mkfifo((dir / "pipe.gltf").c_str(), 0600) == 0);
+    refuses(dir / "pipe.gltf", "is a FIFO");
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Images and atomic writes
 
@@ -460,6 +536,41 @@ TEST_CASE("Images: PNG round trip is 8-bit", "[io]") {
     CHECK(image.pixels[i] == Approx(std::clamp(values[i], 0.0f, 1.0f)).margin(1.0 / 255));
   }
   CHECK(image.pixels[2] == 1.0f);
+}
+
+namespace {
+
+// A PNG whose header claims width x height 8-bit grey pixels and whose data is a token: what
+// a decompression bomb looks like before its pixels are read.
+std::string png_header_only(std::uint32_t width, std::uint32_t height) {
+  const auto be32 = [](std::uint32_t v) {
+    return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    const std::string body = type + data;
+    const auto crc = std::uint32_t(
+        crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+    return be32(std::uint32_t(data.size())) + body + be32(crc);
+  };
+  const std::string ihdr = be32(width) + be32(height) + std::string{8, 0, 0, 0, 0};
+  const std::string idat = {'\x78', '\x9c', '\x03', '\x00', '\x00', '\x00', '\x00', '\x01'};
+  return "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", idat) + chunk("IEND", "");
+}
+
+}  // namespace
+
+TEST_CASE("Images: sizes are checked from the header, before any pixel is read", "[io][hostile]") {
+  TempDir dir;
+  const fs::path bomb = dir.write("bomb.png", png_header_only(30000, 30000));
+  CHECK_THAT(error_message([&] {
+               copvk::io::read_image(bomb, copvk::io::ImageSize{854, 480});
+             }),
+             Contains(bomb.string()) && Contains("is 30000x30000; expected the camera's 854x480"));
+  CHECK_THAT(error_message([&] { copvk::io::read_image(bomb); }),
+             Contains(bomb.string()) && Contains("at most 134217728 pixels"));
+  REQUIRE(mkfifo((dir / "pipe.png").c_str(), 0600) == 0);
+  CHECK_THAT(error_message([&] { copvk::io::read_image(dir / "pipe.png"); }),
+             Contains("is a FIFO"));
 }
 
 TEST_CASE("Images: EXR and TIFF round trips are exact 32-bit float", "[io]") {

@@ -128,10 +128,11 @@ void write_overlays(const Context& context, const hit::Bundle& b,
     }
     std::optional<io::Image> image;
     std::vector<std::uint8_t> mask;
+    const io::ImageSize camera{w, h};
     if (fr.image)
-      image = io::read_image(*fr.image);
+      image = io::read_image(*fr.image, camera);
     else
-      mask = io::mask_pixels(io::read_image(fr.object_mask));
+      mask = io::mask_pixels(io::read_image(fr.object_mask, camera));
     results::write_overlay(directory / (std::to_string(p.frame) + ".png"), w, h,
                            results::overlay_rgb(image, mask, w, h, object_px, hand_px));
   }

@@ -8,12 +8,13 @@ namespace copvk::hit {
 std::optional<FrameCrop> frame_crop(const Bundle& bundle, std::size_t i, int size) {
   const Frame& fr = bundle.frames.at(i);
   const int w = fr.camera.width, h = fr.camera.height;
-  const std::vector<std::uint8_t> object = io::mask_pixels(io::read_image(fr.object_mask));
+  const io::ImageSize camera{w, h};
+  const std::vector<std::uint8_t> object = io::mask_pixels(io::read_image(fr.object_mask, camera));
   const auto crop = object_crop(object, w, h);
   if (!crop) return std::nullopt;
   std::vector<std::uint8_t> occluder;
   for (const auto& file : fr.occluder_masks) {
-    const std::vector<std::uint8_t> m = io::mask_pixels(io::read_image(file));
+    const std::vector<std::uint8_t> m = io::mask_pixels(io::read_image(file, camera));
     if (occluder.empty()) occluder.assign(m.size(), 0);
     for (std::size_t p = 0; p < m.size(); ++p) occluder[p] |= m[p];
   }

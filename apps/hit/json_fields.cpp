@@ -1,21 +1,33 @@
 #include "hit/json_fields.h"
 
 #include <cmath>
-#include <fstream>
+#include <string_view>
+#include <vector>
 
 #include "copvk/engine/error.h"
+#include "io/input_file.h"
 
 namespace copvk::hit {
 
 using nlohmann::json;
 
+constexpr std::uintmax_t kMaxJsonBytes = std::uintmax_t(256) << 20;
+
 json read_json_file(const std::filesystem::path& file, const std::string& what) {
-  std::ifstream in(file);
-  if (!in) fail_input(file.string() + ": cannot open the " + what);
+  const std::vector<unsigned char> bytes = io::read_input_file(file, what, kMaxJsonBytes);
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  io::check_json_depth(text, file);
   try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    fail_input(file.string() + ": not valid JSON: " + e.what());
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    // nlohmann's message quotes what it last read, which can be the whole of a long token:
+    // the position is kept, the file's contents are not.
+    std::string message = e.what();
+    if (const auto quoted = message.find("; last read: "); quoted != std::string::npos)
+      message.erase(quoted);
+    if (const auto overflow = message.find("number overflow"); overflow != std::string::npos)
+      message = message.substr(0, overflow) + "a number beyond the range of a double";
+    fail_input(file.string() + ": not valid JSON: " + message);
   }
 }
 

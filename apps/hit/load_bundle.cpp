@@ -337,15 +337,7 @@ class Loader {
     const auto check = [&](const fs::path& file,
                            const std::string& where) -> std::optional<io::Image> {
       try {
-        io::Image image = io::read_image(file);
-        if (image.width != fr.camera.width || image.height != fr.camera.height) {
-          f.problem(where, file.string() + " is " + std::to_string(image.width) + "x" +
-                               std::to_string(image.height) + "; expected the camera's " +
-                               std::to_string(fr.camera.width) + "x" +
-                               std::to_string(fr.camera.height));
-          return std::nullopt;
-        }
-        return image;
+        return io::read_image(file, io::ImageSize{fr.camera.width, fr.camera.height});
       } catch (const Error& e) {
         f.problem(where, e.what());
         return std::nullopt;
@@ -358,6 +350,9 @@ class Loader {
     }
     for (std::size_t j = 0; j < fr.occluder_masks.size(); ++j)
       check(fr.occluder_masks[j], index_path(at + ".occluder_masks", j));
+    // The frame's picture, which only the overlays read: checked here, not after the
+    // optimisation.
+    if (fr.image) check(*fr.image, at + ".image");
     return object.has_value();
   }
 

@@ -11,6 +11,7 @@ add_library(copvk_io STATIC
   atomic_file.cpp
   staged_directory.cpp
   image_io.cpp
+  input_file.cpp
   load_mesh.cpp
   mesh_gltf.cpp
   mesh_obj.cpp

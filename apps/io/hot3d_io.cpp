@@ -1,4 +1,5 @@
 #include "io/hot3d_io.h"
+#include "io/input_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -36,6 +37,7 @@ bool rigid_from_translation_quaternion(const double* t, const double* q,
 }
 
 std::vector<Hot3dPose> load_hot3d_pose_csv(const fs::path& path) {
+  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, "HOT3D pose file");
   std::ifstream in(path);
   if (!in) fail_file(path, "cannot open the HOT3D pose table");
   std::string line;
@@ -68,6 +70,7 @@ std::vector<Hot3dPose> load_hot3d_pose_csv(const fs::path& path) {
 }
 
 std::vector<Hot3dCamera> load_hot3d_camera_models(const fs::path& path) {
+  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, "HOT3D camera file");
   std::ifstream in(path);
   if (!in) fail_file(path, "cannot open the HOT3D camera models");
   nlohmann::json doc;

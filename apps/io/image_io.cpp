@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.h"
 #include "io/errors.h"
+#include "io/input_file.h"
 
 namespace copvk::io {
 namespace {
@@ -46,9 +47,10 @@ std::vector<std::uint8_t> to_8bit(const std::vector<float>& values) {
 
 }  // namespace
 
-Image read_image(const fs::path& path) {
+Image read_image(const fs::path& path, const std::optional<ImageSize>& expected) {
   std::error_code ec;
   if (!fs::exists(path, ec)) fail_file(path, "image file not found");
+  require_regular_file(path, "image");
   auto input = OIIO::ImageInput::open(path.string());
   if (!input) fail_file(path, "cannot read image: " + OIIO::geterror());
 
@@ -69,6 +71,15 @@ Image read_image(const fs::path& path) {
   if (spec.width <= 0 || spec.height <= 0) {
     fail_file(path, "image size is " + std::to_string(spec.width) + "x" +
                         std::to_string(spec.height) + " (expected a positive width and height)");
+  }
+  if (expected && (spec.width != expected->width || spec.height != expected->height)) {
+    fail_file(path, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                        "; expected the camera's " + std::to_string(expected->width) + "x" +
+                        std::to_string(expected->height));
+  }
+  if (std::int64_t(spec.width) * spec.height > kMaxImagePixels) {
+    fail_file(path, "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                        " (at most " + std::to_string(kMaxImagePixels) + " pixels are accepted)");
   }
 
   Image image;

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace copvk::io {
@@ -12,9 +13,18 @@ struct Image {
   std::vector<float> pixels;
 };
 
-// Reads an 8- or 16-bit or floating-point image with 1 to 4 channels.
-// Throws copvk::Error naming the file otherwise.
-Image read_image(const std::filesystem::path& path);
+// Images beyond this many pixels are refused from their header, before any pixel is read.
+inline constexpr std::int64_t kMaxImagePixels = std::int64_t(1) << 27;  // 134 megapixels
+
+struct ImageSize {
+  int width = 0, height = 0;
+};
+
+// Reads an 8- or 16-bit or floating-point image with 1 to 4 channels, a regular file of at
+// most kMaxImagePixels; where `expected` is given, of that size, checked from the header
+// before the pixels are read. Throws copvk::Error naming the file otherwise.
+Image read_image(const std::filesystem::path& path,
+                 const std::optional<ImageSize>& expected = std::nullopt);
 
 // A mask's pixels, row-major: 1 where a colour channel is non-zero (alpha, in 2- and 4-channel
 // images, does not count), else 0 (docs/format.md).

@@ -2,6 +2,7 @@
 // the default scene, with node transforms applied (except to skinned meshes, whose node
 // transform glTF says to ignore: they load in their bind pose). Materials, textures and joints
 // are ignored.
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #define TINYGLTF_IMPLEMENTATION
@@ -18,6 +20,7 @@
 #include <tiny_gltf.h>
 
 #include "io/errors.h"
+#include "io/input_file.h"
 #include "io/triangle_mesh.h"
 
 namespace copvk::io {
@@ -29,6 +32,9 @@ namespace fs = std::filesystem;
 using Mat4 = std::array<double, 16>;
 
 constexpr Mat4 kIdentity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+constexpr std::size_t kMaxNodeDepth = 256;          // levels of the node hierarchy
+constexpr std::uintmax_t kMaxGltfBytes = 1u << 30;  // a .gltf, .glb or buffer file
 
 Mat4 multiply(const Mat4& a, const Mat4& b) {
   Mat4 r{};
@@ -114,11 +120,15 @@ class AccessorView {
            std::to_string(view_end) + " but its buffer has " + std::to_string(data.size()) +
            " bytes");
     }
+    // In this order no sum can wrap: a byteOffset or count near 2^64 fails here.
     if (count_ > 0) {
-      const std::size_t last_end = accessor.byteOffset + (count_ - 1) * stride_ + element_size_;
-      if (last_end > view.byteLength) {
-        fail("needs " + std::to_string(last_end) + " bytes but its bufferView has " +
-             std::to_string(view.byteLength));
+      const std::size_t room = view.byteLength;
+      if (accessor.byteOffset > room || element_size_ > room - accessor.byteOffset ||
+          count_ - 1 > (room - accessor.byteOffset - element_size_) / stride_) {
+        fail("needs byteOffset " + std::to_string(accessor.byteOffset) + " + (count " +
+             std::to_string(count_) + " - 1) x byteStride " + std::to_string(stride_) + " + " +
+             std::to_string(element_size_) + " bytes but its bufferView has " +
+             std::to_string(room));
       }
     }
     base_ = data.data() + view.byteOffset + accessor.byteOffset;
@@ -245,10 +255,18 @@ class SceneCollector {
       fail_file(path_, "node " + std::to_string(node_index) + " does not exist (the file has " +
                            std::to_string(model_.nodes.size()) + " nodes)");
     }
-    // A valid node hierarchy is a forest, so it can be no deeper than the node count.
-    if (depth > model_.nodes.size()) {
+    // glTF 2.0 (3.5.3): the nodes form disjoint trees, so each is reached once. A node named
+    // twice (a cycle, or a graph that doubles at every level) is refused the second time.
+    if (reached_.empty()) reached_.assign(model_.nodes.size(), false);
+    if (reached_[std::size_t(node_index)]) {
       fail_file(path_, "node " + std::to_string(node_index) +
-                           " is part of a cycle (expected a tree of nodes)");
+                           " is reached twice from the scene (expected disjoint trees of nodes)");
+    }
+    reached_[std::size_t(node_index)] = true;
+    if (depth >= kMaxNodeDepth) {
+      fail_file(path_, "node " + std::to_string(node_index) + " lies " + std::to_string(depth) +
+                           " levels deep (at most " + std::to_string(kMaxNodeDepth) +
+                           " are accepted)");
     }
     const tinygltf::Node& node = model_.nodes[node_index];
     const Mat4 world = multiply(parent, local_transform(node));
@@ -322,6 +340,7 @@ class SceneCollector {
   const fs::path& path_;
   const tinygltf::Model& model_;
   std::vector<std::string>* warnings_;
+  std::vector<bool> reached_;
   TriangleMesh mesh_;
 };
 
@@ -375,6 +394,54 @@ void add_loader_warnings(const fs::path& path, const std::string& text,
   }
 }
 
+// External buffers resolve, after symlinks, inside the glTF file's own folder and are regular
+// files: a URI cannot name another file on the machine, nor a FIFO that would block the read.
+struct BufferRoot {
+  fs::path folder;  // canonical
+};
+
+bool within(const fs::path& file, const fs::path& folder) {
+  const auto [f, p] = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
+  return f == folder.end();
+}
+
+bool buffer_exists(const std::string& file, void*) {
+  std::error_code ec;
+  return fs::exists(file, ec);
+}
+
+bool read_buffer_file(std::vector<unsigned char>* out, std::string* err, const std::string& file,
+                      void* user) {
+  const fs::path& folder = static_cast<const BufferRoot*>(user)->folder;
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(file), ec);
+  if (ec || !within(resolved, folder)) {
+    if (err) *err = "outside the glTF file's folder (expected buffers beside it)";
+    return false;
+  }
+  try {
+    *out = read_input_file(resolved, "glTF buffer", kMaxGltfBytes);
+  } catch (const Error& e) {
+    if (err) *err = e.what();
+    return false;
+  }
+  return true;
+}
+
+bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "copvk never writes glTF files";
+  return false;
+}
+
+// The JSON chunk of a .glb (glTF 2.0, 4.4): after the 12-byte header, a chunk of type JSON.
+std::string_view glb_json_chunk(const std::vector<unsigned char>& glb) {
+  if (glb.size() < 20) return {};
+  std::uint32_t length = 0;
+  std::memcpy(&length, glb.data() + 12, 4);
+  return std::string_view(reinterpret_cast<const char*>(glb.data()) + 20,
+                          std::min<std::size_t>(length, glb.size() - 20));
+}
+
 std::string trim_trailing_newlines(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   return text;
@@ -385,16 +452,29 @@ std::string trim_trailing_newlines(std::string text) {
 TriangleMesh load_gltf(const std::filesystem::path& path, std::vector<std::string>* warnings) {
   std::error_code ec;
   if (!fs::exists(path, ec)) fail_file(path, "file not found");
-  if (fs::is_directory(path, ec)) fail_file(path, "is a directory (expected a glTF file)");
-
-  tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&ignore_image, nullptr);
-  tinygltf::Model model;
-  std::string error, warning;
+  const std::vector<unsigned char> bytes = read_input_file(path, "glTF file", kMaxGltfBytes);
   std::string ext = path.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &error, &warning, path.string())
-                                : loader.LoadASCIIFromFile(&model, &error, &warning, path.string());
+  const bool binary = ext == ".glb";
+  check_json_depth(
+      binary ? glb_json_chunk(bytes)
+             : std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+      path);
+
+  BufferRoot root{fs::weakly_canonical(fs::absolute(path), ec).parent_path()};
+  if (ec) fail_file(path, "cannot resolve the glTF file's folder");
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&ignore_image, nullptr);
+  loader.SetFsCallbacks(
+      {&buffer_exists, &tinygltf::ExpandFilePath, &read_buffer_file, &refuse_write, &root});
+  tinygltf::Model model;
+  std::string error, warning;
+  const auto length = static_cast<unsigned int>(bytes.size());
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
+                                                       length, root.folder.string())
+                         : loader.LoadASCIIFromString(&model, &error, &warning,
+                                                      reinterpret_cast<const char*>(bytes.data()),
+                                                      length, root.folder.string());
   if (!ok) {
     fail_file(path, "glTF load failed: " + trim_trailing_newlines(error.empty() ? warning : error));
   }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/errors.h"
+#include "io/input_file.h"
 #include "io/triangle_mesh.h"
 
 namespace copvk::io {
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 std::string read_whole_file(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) fail_file(path, "file not found");
-  if (fs::is_directory(path, ec)) fail_file(path, "is a directory (expected an OBJ file)");
+  require_regular_file(path, "OBJ file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail_file(path, "cannot open file for reading");
   std::ostringstream content;

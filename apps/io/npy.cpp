@@ -1,14 +1,15 @@
 #include "io/npy.h"
+#include "io/input_file.h"
 
 #include <bit>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <iterator>
-#include <string_view>
 #include <functional>
+#include <iterator>
 #include <numeric>
 #include <sstream>
+#include <string_view>
 
 #include "io/atomic_file.h"
 #include "io/errors.h"
@@ -157,6 +158,7 @@ NpyArray parse_npy(std::string_view bytes, const fs::path& path) {
 }
 
 NpyArray read_npy(const fs::path& path) {
+  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, ".npy array");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail_file(path, "cannot open the .npy file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

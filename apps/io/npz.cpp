@@ -1,4 +1,5 @@
 #include "io/npz.h"
+#include "io/input_file.h"
 
 #include <zlib.h>
 
@@ -57,6 +58,7 @@ std::string inflate_raw(std::string_view in, std::size_t out_size, const fs::pat
 }  // namespace
 
 std::map<std::string, NpyArray> read_npz(const fs::path& path) {
+  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, ".npz archive");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail_file(path, "cannot open the .npz file");
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

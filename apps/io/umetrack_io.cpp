@@ -1,4 +1,5 @@
 #include "io/umetrack_io.h"
+#include "io/input_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -49,6 +50,7 @@ json parse(const fs::path& path, std::istream& in) {
 }  // namespace
 
 UmeTrackModel load_umetrack_model(const fs::path& path) {
+  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, "UmeTrack hand model");
   std::ifstream in(path);
   if (!in) fail_file(path, "cannot open the UmeTrack hand model");
   json doc = parse(path, in);
@@ -86,6 +88,7 @@ UmeTrackModel load_umetrack_model(const fs::path& path) {
 }
 
 std::vector<UmeTrackFrame> load_umetrack_trajectory(const fs::path& path) {
+  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, "UmeTrack trajectory");
   std::ifstream in(path);
   if (!in) fail_file(path, "cannot open the UmeTrack hand pose trajectory");
   std::vector<UmeTrackFrame> frames;

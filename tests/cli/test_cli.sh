@@ -66,7 +66,7 @@ run 0 "ok: written by numpy: 4 frames" validate "$dir/numpy-bundle"
 run 0 "right (12 vertices, detected in 3 frames)" validate "$dir/numpy-bundle"
 "$python" "$(dirname "$0")/write_bundle.py" "$dir/broken-bundle" --broken || fail "write_bundle.py failed"
 run 2 "right_vertices.npy: shape (3, 12, 3); expected (F, V, 3) with F = 4" validate "$dir/broken-bundle"
-run 2 "12.png is 72x60; expected the camera's 80x60" validate "$dir/broken-bundle"
+run 2 "12.png: is 72x60; expected the camera's 80x60" validate "$dir/broken-bundle"
 # MANO: a MANO-shaped pickle with chumpy arrays converts (scripts/mano_to_npz.py), and
 # mano-topology writes the bundle's hand_topology.json from it with the shipped contact regions.
 "$python" "$(dirname "$0")/write_fake_mano_pkl.py" "$dir/mano.pkl" || fail "write_fake_mano_pkl.py failed"
