@@ -251,6 +251,19 @@ TEST_CASE("run files: segments.json, run.json and DONE last", "[results]") {
   results::write_done(out);
   results::begin_output(out);  // a new run into the same directory: no stale DONE
   CHECK_FALSE(std::filesystem::exists(out / "DONE"));
+  CHECK(std::filesystem::exists(out / ".copvk-output"));
+  // Never into someone's own files, nor into the current directory by an empty -o.
+  const auto own = dir / "own";
+  std::filesystem::create_directories(own);
+  dir.write("own/poses.json", "my own poses");
+  CHECK_THAT(test::error_message([&] { results::begin_output(own); }),
+             Contains(own.string() + ": a folder that is not a copvk run's output"));
+  CHECK(test::read_file(own / "poses.json") == "my own poses");
+  CHECK_THAT(test::error_message([&] { results::begin_output(""); }),
+             Contains("-o: expected an output directory, got an empty path"));
+  dir.write("own/run.json", "{}");  // an output of a copvk from before the marker
+  results::begin_output(own);
+  CHECK(std::filesystem::exists(own / ".copvk-output"));
   results::SegmentReport s;
   s.type = "stable";
   s.first = 101;

@@ -1,6 +1,7 @@
 #include "hit/json_fields.h"
 
 #include <cmath>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -106,6 +107,14 @@ std::optional<std::int64_t> JsonFields::integer(const json& object, const std::s
                                                 const std::string& path, bool required) {
   const json* v = member(object, key, path, required);
   if (!v) return std::nullopt;
+  // nlohmann keeps integers from 2^63 to 2^64 - 1 as unsigned; read as int64 they would wrap
+  // to negative numbers.
+  if (v->is_number_unsigned() &&
+      v->get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max())) {
+    problem(path.empty() ? key : path + "." + key,
+            "expected an integer below 2^63, got " + v->dump());
+    return std::nullopt;
+  }
   if (v->is_number_integer()) return v->get<std::int64_t>();
   if (v->is_number_float()) {
     const double d = v->get<double>();

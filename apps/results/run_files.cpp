@@ -8,13 +8,28 @@ namespace copvk::results {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+constexpr const char* kOutputMarker = ".copvk-output";
+
 void begin_output(const fs::path& out) {
   std::error_code ec;
+  if (out.empty()) fail_input("-o: expected an output directory, got an empty path");
+  // A folder of someone's own files is never written into: only a new or empty one, or an
+  // earlier run's output (its marker, or run.json from before the marker existed).
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec))
+      fail_input(out.string() + ": exists and is not a directory (expected an output directory)");
+    const bool empty = fs::directory_iterator(out, ec) == fs::directory_iterator();
+    if (!empty && !fs::exists(out / kOutputMarker, ec) && !fs::exists(out / "run.json", ec))
+      fail_input(out.string() +
+                 ": a folder that is not a copvk run's output (no .copvk-output or run.json); "
+                 "expected a new or empty folder, or an earlier run's output");
+  }
   fs::create_directories(out / "overlays", ec);
   if (ec) fail_input(out.string() + ": cannot create the output directory: " + ec.message());
   fs::remove(out / "DONE", ec);
   if (ec)
     fail_input((out / "DONE").string() + ": cannot remove an earlier run's DONE: " + ec.message());
+  io::write_text_file_atomic(out / kOutputMarker, "a copvk run's output (docs/format.md)\n");
 }
 
 void write_segments_json(const fs::path& file, const std::vector<SegmentReport>& segments) {

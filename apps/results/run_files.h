@@ -43,7 +43,9 @@ struct RunInfo {
   std::vector<std::pair<std::string, double>> timings_s;
 };
 
-// Makes OUT and OUT/overlays and removes a DONE left by an earlier run, before anything else.
+// Makes OUT and OUT/overlays, marks OUT as a copvk output (.copvk-output) and removes a DONE
+// left by an earlier run, before anything else. Refuses an empty path, and a non-empty OUT that
+// is not an earlier run's output (neither the marker nor run.json).
 void begin_output(const std::filesystem::path& out);
 void write_segments_json(const std::filesystem::path& file,
                          const std::vector<SegmentReport>& segments);
