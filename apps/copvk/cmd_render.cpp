@@ -40,9 +40,11 @@ void run_render(const RenderOptions& o) {
   const auto k = parse_numbers(o.intrinsics, 4, "--K");
   const auto size = parse_numbers(o.size, 2, "--size");
   const auto pose = parse_numbers(o.pose, 16, "--pose");
+  // Above the limit a cast to uint32 would wrap (4294967360 became 64).
+  constexpr double kMaxSide = 16384;
   if (size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) ||
-      size[1] != std::floor(size[1]))
-    fail_input("--size: expected two positive whole numbers W,H");
+      size[1] != std::floor(size[1]) || size[0] > kMaxSide || size[1] > kMaxSide)
+    fail_input("--size " + o.size + ": expected two whole numbers W,H from 1 to 16384");
 
   std::vector<std::string> warnings;
   io::TriangleMesh mesh = io::load_mesh(o.mesh, &warnings);

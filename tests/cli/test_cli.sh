@@ -46,6 +46,8 @@ grep -q '"grad_vertices_obj"' "$dir/g.json" || fail "gradient JSON lacks grad_ve
 grep -q '"loss"' "$dir/g.json" || fail "gradient JSON lacks loss"
 ls "$dir" | grep -q tmp && fail "temporary files left behind: $(ls "$dir")"
 run 2 "expected 16" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose 1,2,3 --out "$dir/x.png"
+run 2 "--size 4294967360,64: expected two whole numbers W,H from 1 to 16384" render --mesh "$mesh" --K 300,300,32,24 \
+  --size 4294967360,64 --pose "$pose" --out "$dir/x.png"
 run 2 "--K" render --mesh "$mesh" --K 300,abc,32,24 --size 64,48 --pose "$pose" --out "$dir/x.png"
 run 2 "needs --target" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/x.png" --grad "$dir/x.json"
 run 2 ".png, .exr" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/x.bmp"
