@@ -2,8 +2,12 @@
 // here into a temporary directory.
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <cmath>
@@ -571,6 +575,43 @@ TEST_CASE("Images: sizes are checked from the header, before any pixel is read",
   REQUIRE(mkfifo((dir / "pipe.png").c_str(), 0600) == 0);
   CHECK_THAT(error_message([&] { copvk::io::read_image(dir / "pipe.png"); }),
              Contains("is a FIFO"));
+}
+
+TEST_CASE("Images and text: a write the disk refuses never reaches the target's name",
+          "[io][hostile]") {
+  // A file-size limit makes writes fail as a full disk does (EFBIG instead of ENOSPC), in a
+  // child process so that the limit stays there.
+  TempDir dir;
+  const auto fails_in_child = [&](const std::function<void()>& write) {
+    const pid_t child = fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      std::signal(SIGXFSZ, SIG_IGN);
+      const rlimit limit{4096, 4096};
+      setrlimit(RLIMIT_FSIZE, &limit);
+      try {
+        write();
+      } catch (const copvk::Error&) {
+        _exit(0);
+      }
+      _exit(1);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  };
+  std::vector<float> noise(200 * 200 * 3);
+  std::uint32_t state = 12345;  // xorshift: noise a PNG cannot compress below the limit
+  for (float& v : noise) {
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    v = float(state % 256) / 255.0f;
+  }
+  CHECK(fails_in_child([&] { copvk::io::write_rgb_png(dir / "overlay.png", 200, 200, noise); }));
+  CHECK(fails_in_child(
+      [&] { copvk::io::write_text_file_atomic(dir / "poses.json", std::string(10000, 'x')); }));
+  CHECK(dir.entries().empty());  // neither the targets nor temporary files
+  copvk::io::write_rgb_png(dir / "overlay.png", 200, 200, noise);  // without the limit: fine
+  CHECK(copvk::io::read_image(dir / "overlay.png").width == 200);
 }
 
 TEST_CASE("Images: EXR and TIFF round trips are exact 32-bit float", "[io]") {

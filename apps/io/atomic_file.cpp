@@ -1,5 +1,6 @@
 #include "io/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -36,6 +37,16 @@ TemporaryFile::~TemporaryFile() {
 }
 
 void TemporaryFile::commit() {
+  // On the disk before the name: a crash after the rename never leaves a target whose data
+  // had not reached the disk, and a delayed write error (ENOSPC, EIO) fails here, not later.
+  const int fd = ::open(temporary_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
+    fail_file(target_, "cannot reopen the temporary file: " + std::string(std::strerror(errno)));
+  const int synced = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (synced != 0)
+    fail_file(target_, "cannot write the file to disk: " + std::string(std::strerror(error)));
   std::error_code ec;
   fs::rename(temporary_, target_, ec);
   if (ec) fail_file(target_, "cannot move the finished temporary file into place: " + ec.message());

@@ -148,6 +148,15 @@ void write_image(const fs::path& path, int width, int height, int channels,
   const bool closed = output->close();
   if (!written || !closed) fail_file(path, "image write failed: " + output->geterror());
   output.reset();
+  // The image libraries do not all report a short write (a full disk left zero-byte PNGs
+  // renamed into place): what was written must read back as the image it should be.
+  auto check = OIIO::ImageInput::open(temporary.path().string());
+  std::vector<float> back(expected);
+  if (!check || check->spec().width != width || check->spec().height != height ||
+      check->spec().nchannels != channels ||
+      !check->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, back.data()))
+    fail_file(path, "image write failed: the written file does not read back (disk full?)");
+  check.reset();
   temporary.commit();
 }
 
