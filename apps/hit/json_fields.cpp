@@ -63,6 +63,9 @@ std::string describe(const json& value) {
 std::optional<std::string> rigid_problem(const Matrix4& m) {
   for (double x : m)
     if (!std::isfinite(x)) return "not all finite";
+  // The renderer works in float: 1e300 would become infinity there.
+  for (double x : m)
+    if (std::abs(x) > std::numeric_limits<float>::max()) return "a number beyond a float's range";
   if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1) return "last row is not 0 0 0 1";
   double worst = 0;
   for (int i = 0; i < 3; ++i)

@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "copvk/engine/error.h"
@@ -255,10 +257,21 @@ class Loader {
       f.problem(path + ".width", "expected 1 to 65536 pixels, got " + std::to_string(*w));
     if (h && (*h <= 0 || *h > 65536))
       f.problem(path + ".height", "expected 1 to 65536 pixels, got " + std::to_string(*h));
-    if (fx && *fx <= 0)
-      f.problem(path + ".fx", "expected a focal length > 0 pixels, got " + std::to_string(*fx));
-    if (fy && *fy <= 0)
-      f.problem(path + ".fy", "expected a focal length > 0 pixels, got " + std::to_string(*fy));
+    // As the renderer's floats: 1e-300 would become 0 there, 1e300 infinity.
+    const auto focal_ok = [](double v) {
+      return v >= std::numeric_limits<float>::min() && v <= std::numeric_limits<float>::max();
+    };
+    const auto text = [](double v) {
+      char out[32];
+      std::snprintf(out, sizeof out, "%g", v);
+      return std::string(out);
+    };
+    if (fx && !focal_ok(*fx))
+      f.problem(path + ".fx",
+                "expected a focal length > 0 pixels within a float's range, got " + text(*fx));
+    if (fy && !focal_ok(*fy))
+      f.problem(path + ".fy",
+                "expected a focal length > 0 pixels within a float's range, got " + text(*fy));
     if (problems.size() != before) return std::nullopt;
     cam.width = int(*w);
     cam.height = int(*h);
