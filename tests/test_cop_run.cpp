@@ -65,6 +65,15 @@ cop::CopSettings resting_object_settings() {
   return s;
 }
 
+// A few steps on a few small frames: enough to see which terms and layouts a segment uses.
+cop::CopSettings few_steps() {
+  cop::CopSettings settings;
+  settings.iterations = 4;
+  settings.frames = 3;
+  settings.render_size = 48;
+  return settings;
+}
+
 }  // namespace
 
 TEST_CASE("COP visits segments in the authors' circle order", "[cop]") {
@@ -343,10 +352,7 @@ TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop
 TEST_CASE("COP weighs the physical terms of unstable segments on their own where asked", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
-  cop::CopSettings settings;
-  settings.iterations = 4;
-  settings.frames = 3;
-  settings.render_size = 48;
+  cop::CopSettings settings = few_steps();
   const auto physical = [&](const cop::CopResult& r, SegmentType type) {
     double sum = 0;
     for (std::size_t i = 0; i < b.segments.size(); ++i)
@@ -369,10 +375,7 @@ TEST_CASE("COP corrects the estimated hand in stable grasps, SPEC.md's layout on
           "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
-  cop::CopSettings settings;
-  settings.iterations = 4;
-  settings.frames = 3;
-  settings.render_size = 48;
+  cop::CopSettings settings = few_steps();
   REQUIRE(settings.correct_hand);  // the default
   for (const bool correct : {true, false}) {
     INFO("correct_hand " << correct);
