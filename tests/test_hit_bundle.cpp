@@ -393,3 +393,54 @@ TEST_CASE("hit bundle: a hostile hit.json fails cleanly, naming the file", "[hit
     refuses("deeper than 128 levels");
   }
 }
+
+TEST_CASE("hit bundle: paths that lead outside the bundle are refused unless allowed",
+          "[hit][hostile]") {
+  TempDir root;
+  const std::filesystem::path bundle = root.path() / "bundle", elsewhere = root.path() / "other";
+  std::filesystem::create_directories(bundle);
+  std::filesystem::create_directories(elsewhere);
+  HitFixture fixture(bundle);
+  std::filesystem::copy_file(bundle / "object.obj", elsewhere / "object.obj");
+  // A file elsewhere whose first line a careless error message would show.
+  write_text(elsewhere / "secret.json", "SECRET-LINE-1234\n");
+  const auto refused = [&](const std::string& member) {
+    fixture.write_json();
+    const std::string message = error_message([&] { hit::load_bundle(bundle); });
+    CHECK_THAT(message, Contains(member) && Contains("resolves outside the bundle") &&
+                            Contains("--allow-outside-paths"));
+    CHECK_THAT(message, !Contains("SECRET"));
+    return message;
+  };
+  SECTION("an absolute path") {
+    fixture.doc["object"]["mesh"] = (elsewhere / "object.obj").string();
+    refused("object.mesh");
+    hit::LoadOptions allow;
+    allow.allow_outside_paths = true;
+    CHECK(hit::load_bundle(bundle, allow).object.mesh == elsewhere / "object.obj");
+  }
+  SECTION("a path through '..'") {
+    fixture.doc["object"]["mesh"] = "../other/object.obj";
+    refused("object.mesh");
+  }
+  SECTION("'..' that comes back inside is fine") {
+    fixture.doc["object"]["mesh"] = "../bundle/object.obj";
+    fixture.write_json();
+    CHECK_NOTHROW(hit::load_bundle(bundle));
+  }
+  SECTION("a symlink inside the bundle to a file outside") {
+    std::filesystem::create_symlink(elsewhere / "object.obj", bundle / "linked.obj");
+    fixture.doc["object"]["mesh"] = "linked.obj";
+    refused("object.mesh");
+  }
+  SECTION("a topology outside, whose contents are never quoted") {
+    fixture.doc["hands"]["left"]["topology"] = (elsewhere / "secret.json").string();
+    refused("hands.left.topology");
+  }
+  SECTION("a mask outside, and a missing file outside: both only refused") {
+    fixture.doc["frames"][1]["object_mask"] = "/etc/passwd";
+    fixture.doc["frames"][2]["object_mask"] = "/no/such/file.png";
+    const std::string message = refused("frames[1].object_mask");
+    CHECK_THAT(message, Contains("frames[2].object_mask") && !Contains("does not exist"));
+  }
+}

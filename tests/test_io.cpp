@@ -143,6 +143,36 @@ TEST_CASE("OBJ: a missing mtllib is a warning", "[io]") {
   CHECK(copvk::io::load_mesh(file).face_count() == 1);
 }
 
+TEST_CASE("OBJ: a material library outside the OBJ's folder is never looked up", "[io][hostile]") {
+  TempDir dir;
+  dir.write("outside.mtl", "newmtl red\n");
+  fs::create_directory(dir / "mesh");
+  const fs::path file =
+      dir.write("mesh/mat.obj", "mtllib ../outside.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  std::vector<std::string> warnings;
+  CHECK(copvk::io::load_mesh(file, &warnings).face_count() == 1);
+  // The same warning as for a missing file: whether the outside one exists is not told.
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Contains("../outside.mtl") && Contains("not found"));
+}
+
+TEST_CASE("OBJ: vertex and triangle counts beyond the limits are refused as they are read",
+          "[io][hostile]") {
+  TempDir dir;
+  std::string vertices;
+  for (std::size_t i = 0; i <= copvk::io::kMaxMeshVertices; ++i) vertices += "v 0 0 0\n";
+  const fs::path many = dir.write("many.obj", vertices);
+  CHECK_THAT(error_message([&] { copvk::io::load_mesh(many); }),
+             Contains(many.string() + ":250001:") && Contains("more than 250000 vertices"));
+  // One polygon of 250,003 corners fans into 250,001 triangles.
+  std::string polygon = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
+  for (std::size_t i = 0; i < copvk::io::kMaxMeshFaces + 3; ++i)
+    polygon += " " + std::to_string(1 + i % 3);
+  const fs::path fan = dir.write("fan.obj", polygon + "\n");
+  CHECK_THAT(error_message([&] { copvk::io::load_mesh(fan); }),
+             Contains(fan.string() + ":4:") && Contains("more than 250000 triangles"));
+}
+
 TEST_CASE("OBJ: errors name the file, the line and what was expected", "[io]") {
   TempDir dir;
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

@@ -199,3 +199,18 @@ TEST_CASE(".npz: stored, deflated and zip64 members as NumPy writes them", "[io]
   dir.write("cut.npz", cut);
   CHECK_THAT(error_message([&] { io::read_npz(dir / "cut.npz"); }), Contains("cut.npz"));
 }
+
+TEST_CASE(".npz: a member that claims to inflate beyond the limits is refused before allocating",
+          "[io][hostile]") {
+  TempDir dir;
+  const std::string a = npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), }",
+                                  raw<double>({1, 2, 3, 4}));
+  std::string zip = zip_bytes({{"v.npy", a}}, true, false);
+  // The central directory's uncompressed size (offset 24 in its entry): 4 GB from 100 bytes.
+  const std::size_t entry = zip.find(std::string("PK\x01\x02", 4));
+  REQUIRE(entry != std::string::npos);
+  for (int i = 0; i < 4; ++i) zip[entry + 24 + i] = static_cast<char>(i < 3 ? 0xf0 : 0xff);
+  dir.write("bomb.npz", zip);
+  CHECK_THAT(error_message([&] { io::read_npz(dir / "bomb.npz"); }),
+             Contains("bomb.npz") && Contains("claims to inflate to") && Contains("from"));
+}

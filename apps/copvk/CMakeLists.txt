@@ -16,6 +16,7 @@ add_executable(copvk
   cmd_render.cpp
   cmd_bench.cpp
   bench_geometry.cpp
+  bundle_options.cpp
   cmd_validate.cpp
   cmd_timelines.cpp
   cmd_synth.cpp

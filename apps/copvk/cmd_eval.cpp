@@ -1,6 +1,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "bundle_options.h"
 #include "commands.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
@@ -44,7 +45,9 @@ void add_eval_command(CLI::App& app) {
       ->required();
   cmd->add_option("--json", *json_out, "Also write the metrics as JSON to this file");
   cmd->add_option("--device", *device, "Vulkan device for the IoU renders (see `copvk devices`)");
-  cmd->callback([pairs, json_out, device] {
+  auto load = std::make_shared<hit::LoadOptions>();
+  add_bundle_options(*cmd, *load);
+  cmd->callback([pairs, json_out, device, load] {
     if (pairs->size() % 2 != 0)
       fail_input("eval: expected pairs of OUT HIT_DIR; " + pairs->back() + " has no bundle");
     ContextOptions options;
@@ -52,7 +55,7 @@ void add_eval_command(CLI::App& app) {
     const Context context(options);
     std::vector<eval::RunMetrics> runs;
     for (std::size_t i = 0; i < pairs->size(); i += 2) {
-      const hit::Bundle bundle = hit::load_bundle((*pairs)[i + 1]);
+      const hit::Bundle bundle = hit::load_bundle((*pairs)[i + 1], *load);
       const auto poses = results::read_poses_json(poses_file((*pairs)[i]), bundle);
       runs.push_back(eval::evaluate_run(context, bundle, poses));
     }

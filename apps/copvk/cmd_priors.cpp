@@ -3,6 +3,7 @@
 #include <map>
 #include <utility>
 
+#include "bundle_options.h"
 #include "commands.h"
 #include "cop/grasp_priors_file.h"
 #include "cop/segment_input.h"
@@ -92,13 +93,15 @@ void add_priors_command(CLI::App& app) {
       ->check(CLI::IsMember({"palm", "hand"}));
   cmd->add_option("--hand-frame", *hand_frame,
                   "What the hand frame is, in words, recorded in the file");
-  cmd->callback([bundles, output, k, frame, hand_frame] {
+  auto load = std::make_shared<hit::LoadOptions>();
+  add_bundle_options(*cmd, *load);
+  cmd->callback([bundles, output, k, frame, hand_frame, load] {
     const bool palm = *frame == "palm";
     std::map<Group, std::vector<ObjectInHand>> samples;
     std::map<Group, std::size_t> bundle_counts;
     for (const std::string& path : *bundles) {
       stop_if_interrupted();
-      const hit::Bundle b = hit::load_bundle(path);
+      const hit::Bundle b = hit::load_bundle(path, *load);
       for (auto& [side, list] : stable_grasp_samples(b, palm)) {
         const Group group{b.object.category, side};
         auto& all = samples[group];

@@ -1,6 +1,7 @@
 #include <iostream>
 #include <map>
 
+#include "bundle_options.h"
 #include "commands.h"
 #include "hit/bundle.h"
 
@@ -12,8 +13,10 @@ void add_validate_command(CLI::App& app) {
       "Check a HIT bundle (docs/format.md) and everything it names, listing every problem");
   auto dir = std::make_shared<std::string>();
   cmd->add_option("HIT_DIR", *dir, "Bundle directory (or its hit.json)")->required();
-  cmd->callback([dir] {
-    const hit::Bundle b = hit::load_bundle(*dir);
+  auto options = std::make_shared<hit::LoadOptions>();
+  add_bundle_options(*cmd, *options);
+  cmd->callback([dir, options] {
+    const hit::Bundle b = hit::load_bundle(*dir, *options);
     for (const std::string& w : b.warnings) std::cerr << "copvk: warning: " << w << "\n";
     std::map<std::string, int> types;
     for (const auto& s : b.segments) ++types[hit::segment_type_name(s.type)];

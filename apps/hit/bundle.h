@@ -104,9 +104,15 @@ struct Bundle {
 // The bundle's world up, or +z where it declares none.
 std::array<double, 3> world_up_or_z(const Bundle& bundle);
 
+struct LoadOptions {
+  // Every file a bundle names must resolve, after symlinks, inside the bundle's folder unless
+  // this is set (docs/format.md, "Untrusted input").
+  bool allow_outside_paths = false;
+};
+
 // Reads DIR/hit.json (or the given .json file) and everything it names, checking all of it.
 // Throws copvk::Error (InvalidInput) listing every problem found, each naming the file, the
 // JSON path and what was expected.
-Bundle load_bundle(const std::filesystem::path& path);
+Bundle load_bundle(const std::filesystem::path& path, const LoadOptions& options = {});
 
 }  // namespace copvk::hit

@@ -5,6 +5,7 @@
 #include "copvk/engine/error.h"
 #include "hit/json_fields.h"
 #include "io/atomic_file.h"
+#include "io/triangle_mesh.h"
 
 namespace copvk::hit {
 
@@ -42,6 +43,9 @@ std::optional<HandTopology> read_hand_topology(const std::filesystem::path& file
   if (const json* faces = f.member(doc, "faces", "", true)) {
     if (!faces->is_array() || faces->empty())
       f.problem("faces", "expected a non-empty array of [i, j, k], got " + describe(*faces));
+    else if (faces->size() > io::kMaxMeshFaces)
+      f.problem("faces", "has " + std::to_string(faces->size()) + " triangles; at most " +
+                             std::to_string(io::kMaxMeshFaces) + " are read");
     else
       for (std::size_t i = 0; i < faces->size(); ++i) {
         const std::string path = "faces[" + std::to_string(i) + "]";

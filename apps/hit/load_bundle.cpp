@@ -9,6 +9,7 @@
 #include "hit/hand_topology.h"
 #include "hit/json_fields.h"
 #include "io/image_io.h"
+#include "io/input_file.h"
 #include "io/npy.h"
 #include "io/triangle_mesh.h"
 
@@ -39,8 +40,8 @@ constexpr int kFormatVersion = 1;
 
 class Loader {
  public:
-  Loader(const fs::path& directory, const fs::path& json_file)
-      : f(problems, json_file), json_file_(json_file) {
+  Loader(const fs::path& directory, const fs::path& json_file, const LoadOptions& options)
+      : f(problems, json_file), json_file_(json_file), options_(options) {
     bundle.directory = directory;
   }
 
@@ -72,6 +73,7 @@ class Loader {
   Problems problems;
   JsonFields f;
   fs::path json_file_;
+  LoadOptions options_;
   Bundle bundle;
   std::vector<bool> mask_known;  // per frame: whether its object mask was read
 
@@ -92,6 +94,12 @@ class Loader {
     }
     const fs::path file = bundle.directory / name;
     std::error_code ec;
+    if (!options_.allow_outside_paths && !io::resolves_inside(file, bundle.directory)) {
+      f.problem(at, "names " + name +
+                        ", which resolves outside the bundle (expected a path inside it; "
+                        "--allow-outside-paths allows others)");
+      return std::nullopt;
+    }
     if (!fs::is_regular_file(file, ec)) {
       f.problem(at, "names " + file.string() + ", which does not exist");
       return std::nullopt;
@@ -449,6 +457,13 @@ class Loader {
       HandTrack track;
       track.topology = std::move(*topology);
       track.vertex_count = vertices->shape[1];
+      if (track.vertex_count > io::kMaxMeshVertices) {
+        problems.add(*vert_file, "",
+                     "holds hands of " + std::to_string(track.vertex_count) +
+                         " vertices; at most " + std::to_string(io::kMaxMeshVertices) +
+                         " are read");
+        continue;
+      }
       if (largest_index(track.topology) >= static_cast<long long>(track.vertex_count)) {
         problems.add(*topo_file, "",
                      "uses vertex index " + std::to_string(largest_index(track.topology)) +
@@ -715,7 +730,7 @@ class Loader {
 
 }  // namespace
 
-Bundle load_bundle(const fs::path& path) {
+Bundle load_bundle(const fs::path& path, const LoadOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec))
     fail_input(path.string() + ": does not exist (a HIT bundle is a directory holding hit.json)");
@@ -724,7 +739,7 @@ Bundle load_bundle(const fs::path& path) {
   if (!fs::exists(json_file, ec))
     fail_input(json_file.string() +
                ": no such file (a HIT bundle is a directory holding hit.json)");
-  return Loader(directory ? path : path.parent_path(), json_file).load();
+  return Loader(directory ? path : path.parent_path(), json_file, options).load();
 }
 
 }  // namespace copvk::hit

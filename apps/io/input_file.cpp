@@ -1,5 +1,6 @@
 #include "io/input_file.h"
 
+#include <algorithm>
 #include <fstream>
 
 #include "io/errors.h"
@@ -34,6 +35,17 @@ void require_regular_file(const fs::path& file, const std::string& what) {
       kind = "not a regular file";
   }
   fail_file(file, std::string("is ") + kind + " (expected the " + what + " as a regular file)");
+}
+
+bool resolves_inside(const fs::path& file, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path f = fs::weakly_canonical(fs::absolute(file, ec), ec);
+  if (ec) return false;
+  const fs::path d = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  if (ec) return false;
+  const auto [di, fi] = std::mismatch(d.begin(), d.end(), f.begin(), f.end());
+  // A trailing separator makes an empty last element: "/bundle/" holds "/bundle/x".
+  return di == d.end() || (std::next(di) == d.end() && di->empty());
 }
 
 std::vector<unsigned char> read_input_file(const fs::path& file, const std::string& what,

@@ -17,6 +17,10 @@ inline constexpr std::size_t kMaxJsonDepth = 128;
 // Throws unless `file` (after symlinks) is a regular file: "is a directory", "is a FIFO", ...
 void require_regular_file(const std::filesystem::path& file, const std::string& what);
 
+// Whether `file`, after symlinks, lies inside `folder` (after symlinks). A file that does not
+// exist is judged by where its name would resolve.
+bool resolves_inside(const std::filesystem::path& file, const std::filesystem::path& folder);
+
 // The whole of a regular file of at most `max_bytes`.
 std::vector<unsigned char> read_input_file(const std::filesystem::path& file,
                                            const std::string& what, std::uintmax_t max_bytes);

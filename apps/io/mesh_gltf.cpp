@@ -185,6 +185,12 @@ std::vector<std::uint32_t> primitive_indices(const fs::path& path, const tinyglt
     indices.fail("must be SCALAR unsigned byte, short or int (componentType " + std::to_string(ct) +
                  ")");
   }
+  // A triangle list needs 3 indices a face, a strip or fan about one: either way no more than
+  // this many are read.
+  if (indices.count() > 3 * kMaxMeshFaces)
+    indices.fail("has " + std::to_string(indices.count()) + " elements, more than the " +
+                 std::to_string(kMaxMeshFaces) +
+                 " triangles copvk reads need (simplify the mesh first)");
   order.resize(indices.count());
   for (std::size_t i = 0; i < order.size(); ++i) {
     order[i] = read_index(indices, i);
@@ -309,8 +315,9 @@ class SceneCollector {
     }
 
     const std::size_t first = mesh_.vertex_count();
-    if (first + positions.count() > std::numeric_limits<std::uint32_t>::max()) {
-      fail_file(path_, "too many vertices (at most 2^32 - 1 are supported)");
+    if (positions.count() > kMaxMeshVertices - first) {
+      fail_file(path_, "more than " + std::to_string(kMaxMeshVertices) +
+                           " vertices (the most copvk reads; simplify the mesh first)");
     }
     for (std::size_t i = 0; i < positions.count(); ++i) {
       float p[3];
@@ -328,9 +335,13 @@ class SceneCollector {
 
     const std::vector<std::uint32_t> order =
         primitive_indices(path_, model_, primitive, positions.count(), role);
-    for (std::uint32_t index : to_triangle_list(path_, order, mode, role)) {
-      mesh_.faces.push_back(static_cast<std::uint32_t>(first) + index);
+    const std::vector<std::uint32_t> triangles = to_triangle_list(path_, order, mode, role);
+    if (triangles.size() / 3 > kMaxMeshFaces - mesh_.face_count()) {
+      fail_file(path_, "more than " + std::to_string(kMaxMeshFaces) +
+                           " triangles (the most copvk reads; simplify the mesh first)");
     }
+    for (std::uint32_t index : triangles)
+      mesh_.faces.push_back(static_cast<std::uint32_t>(first) + index);
   }
 
   void warn(const std::string& message) {
@@ -400,27 +411,23 @@ struct BufferRoot {
   fs::path folder;  // canonical
 };
 
-bool within(const fs::path& file, const fs::path& folder) {
-  const auto [f, p] = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
-  return f == folder.end();
-}
-
-bool buffer_exists(const std::string& file, void*) {
+// A name outside the folder "exists", so that reading it gives the clear refusal below, and
+// the loader's message never tells whether a file outside the folder exists.
+bool buffer_exists(const std::string& file, void* user) {
   std::error_code ec;
-  return fs::exists(file, ec);
+  return !resolves_inside(file, static_cast<const BufferRoot*>(user)->folder) ||
+         fs::exists(file, ec);
 }
 
 bool read_buffer_file(std::vector<unsigned char>* out, std::string* err, const std::string& file,
                       void* user) {
   const fs::path& folder = static_cast<const BufferRoot*>(user)->folder;
-  std::error_code ec;
-  const fs::path resolved = fs::weakly_canonical(fs::absolute(file), ec);
-  if (ec || !within(resolved, folder)) {
+  if (!resolves_inside(file, folder)) {
     if (err) *err = "outside the glTF file's folder (expected buffers beside it)";
     return false;
   }
   try {
-    *out = read_input_file(resolved, "glTF buffer", kMaxGltfBytes);
+    *out = read_input_file(file, "glTF buffer", kMaxGltfBytes);
   } catch (const Error& e) {
     if (err) *err = e.what();
     return false;

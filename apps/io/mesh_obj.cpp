@@ -23,13 +23,8 @@ namespace fs = std::filesystem;
 std::string read_whole_file(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) fail_file(path, "file not found");
-  require_regular_file(path, "OBJ file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_file(path, "cannot open file for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) fail_file(path, "read error");
-  return std::move(content).str();
+  const std::vector<unsigned char> bytes = read_input_file(path, "OBJ file", kMaxMeshFileBytes);
+  return std::string(bytes.begin(), bytes.end());
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
@@ -112,8 +107,10 @@ class ObjParser {
           path_, line_,
           "vertex has " + std::to_string(tokens.size() - 1) + " coordinates (expected 'v x y z')");
     }
-    if (mesh_.vertex_count() >= std::numeric_limits<std::uint32_t>::max()) {
-      fail_line(path_, line_, "too many vertices (at most 2^32 - 1 are supported)");
+    if (mesh_.vertex_count() >= kMaxMeshVertices) {
+      fail_line(path_, line_,
+                "more than " + std::to_string(kMaxMeshVertices) +
+                    " vertices (the most copvk reads; simplify the mesh first)");
     }
     for (std::size_t i = 1; i < tokens.size(); ++i) {
       float value = 0.0f;
@@ -143,6 +140,11 @@ class ObjParser {
     for (std::size_t i = 1; i < tokens.size(); ++i) corners_.push_back(parse_corner(tokens[i]));
     // Fan triangulation; OBJ polygons are meant to be planar and convex.
     for (std::size_t i = 1; i + 1 < corners_.size(); ++i) {
+      if (mesh_.face_count() >= kMaxMeshFaces) {
+        fail_line(path_, line_,
+                  "more than " + std::to_string(kMaxMeshFaces) +
+                      " triangles (the most copvk reads; simplify the mesh first)");
+      }
       mesh_.faces.insert(mesh_.faces.end(), {corners_[0], corners_[i], corners_[i + 1]});
       face_lines_.push_back(line_);
     }
@@ -218,11 +220,16 @@ class ObjParser {
     }
     const fs::path dir = path_.parent_path();
     std::error_code ec;
+    // Only names beside the OBJ are looked up, so a warning never tells whether a file
+    // elsewhere on the machine exists.
     // A single name may contain spaces; otherwise each token names one library.
     std::string whole(tokens[1].data(), tokens.back().data() + tokens.back().size());
-    if (tokens.size() > 2 && fs::exists(dir / whole, ec)) return;
+    const auto found = [&](const fs::path& name) {
+      return resolves_inside(dir / name, dir) && fs::exists(dir / name, ec);
+    };
+    if (tokens.size() > 2 && found(whole)) return;
     for (std::size_t i = 1; i < tokens.size(); ++i) {
-      if (!fs::exists(dir / tokens[i], ec)) {
+      if (!found(tokens[i])) {
         warn("material library '" + std::string(tokens[i]) + "' not found (materials are ignored)");
       }
     }

@@ -1,5 +1,4 @@
 #include "io/npy.h"
-#include "io/input_file.h"
 
 #include <bit>
 #include <cstdint>
@@ -13,6 +12,7 @@
 
 #include "io/atomic_file.h"
 #include "io/errors.h"
+#include "io/input_file.h"
 
 namespace copvk::io {
 namespace {
@@ -158,11 +158,10 @@ NpyArray parse_npy(std::string_view bytes, const fs::path& path) {
 }
 
 NpyArray read_npy(const fs::path& path) {
-  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, ".npy array");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_file(path, "cannot open the .npy file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_npy(bytes, path);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail_file(path, "cannot open the .npy file (file not found)");
+  const std::vector<unsigned char> data = read_input_file(path, ".npy array", kMaxNpyBytes);
+  return parse_npy(std::string_view(reinterpret_cast<const char*>(data.data()), data.size()), path);
 }
 
 void write_npy(const fs::path& path, const std::vector<std::size_t>& shape,

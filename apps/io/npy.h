@@ -3,6 +3,7 @@
 // order. Anything else (big-endian, Fortran order, other types, object arrays) is a clear error
 // naming the file.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -11,6 +12,10 @@
 namespace copvk::io {
 
 enum class NpyType { Float32, Float64, Int32, Int64 };
+
+// The largest .npy (or .npz, or member of one) copvk reads (docs/format.md, "Untrusted
+// input"): hands of 100,000 frames fit many times over.
+inline constexpr std::uintmax_t kMaxNpyBytes = std::uintmax_t{1} << 30;
 
 struct NpyArray {
   NpyType type = NpyType::Float64;

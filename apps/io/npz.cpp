@@ -1,5 +1,4 @@
 #include "io/npz.h"
-#include "io/input_file.h"
 
 #include <zlib.h>
 
@@ -9,6 +8,8 @@
 #include <string_view>
 
 #include "io/errors.h"
+#include "io/input_file.h"
+#include "io/npy.h"
 
 namespace copvk::io {
 namespace {
@@ -17,6 +18,9 @@ namespace fs = std::filesystem;
 
 constexpr std::uint32_t kEndOfDirectory = 0x06054b50, kDirectoryEntry = 0x02014b50,
                         kLocalHeader = 0x04034b50;
+// Deflate cannot expand by more than about 1032 to 1: a member claiming more is refused before
+// its output is allocated.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
 
 class Bytes {
  public:
@@ -58,10 +62,10 @@ std::string inflate_raw(std::string_view in, std::size_t out_size, const fs::pat
 }  // namespace
 
 std::map<std::string, NpyArray> read_npz(const fs::path& path) {
-  if (std::error_code ec; fs::exists(path, ec)) require_regular_file(path, ".npz archive");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail_file(path, "cannot open the .npz file");
-  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail_file(path, "cannot open the .npz file (file not found)");
+  const std::vector<unsigned char> raw = read_input_file(path, ".npz archive", kMaxNpyBytes);
+  const std::string data(raw.begin(), raw.end());
   const Bytes b(data, path);
   if (data.size() < 22 || b.u(0, 4) != kLocalHeader)
     fail_file(path, "not an .npz file (not a zip archive)");
@@ -100,6 +104,11 @@ std::map<std::string, NpyArray> read_npz(const fs::path& path) {
     std::string bytes;
     if (method == 0)
       bytes = std::string(stored);
+    else if (method == 8 && (size > kMaxNpyBytes || size > kMaxDeflateRatio * packed + 1024))
+      fail_file(path, "member " + name + " claims to inflate to " + std::to_string(size) +
+                          " bytes from " + std::to_string(packed) + " (at most " +
+                          std::to_string(kMaxNpyBytes) + ", and deflate's ratio of " +
+                          std::to_string(kMaxDeflateRatio) + " to 1)");
     else if (method == 8)
       bytes = inflate_raw(stored, size, path, name);
     else

@@ -7,6 +7,13 @@
 
 namespace copvk::io {
 
+// The largest mesh copvk reads (docs/format.md, "Untrusted input"), checked as it is read:
+// about 15 times the largest scanned object of the shared data, far beyond what the renderer
+// fits in reasonable time, and small enough that a hostile count cannot exhaust memory.
+inline constexpr std::size_t kMaxMeshVertices = 250'000;
+inline constexpr std::size_t kMaxMeshFaces = 250'000;
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{1} << 30;
+
 struct TriangleMesh {
   std::vector<float> vertices;       // x y z per vertex
   std::vector<std::uint32_t> faces;  // three vertex indices per triangle, 0-based
