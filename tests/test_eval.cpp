@@ -55,8 +55,13 @@ std::vector<copvk::results::FramePose> poses_of(const copvk::hit::Bundle& b,
       samples.push_back({i, s, copvk::hit::matrix4(pose), 1.0});
     }
   const auto file = tmp / "poses.json";
-  copvk::results::write_poses_json(file, copvk::results::complete_poses(b, samples));
-  return copvk::results::read_poses_json(file, b);
+  const std::string sha256 = copvk::hit::bundle_sha256(b);
+  copvk::results::write_poses_json(file, copvk::results::complete_poses(b, samples),
+                                   {b.name, sha256});
+  std::vector<std::string> warnings;
+  const auto poses = copvk::results::read_poses_json(file, b, sha256, warnings);
+  CHECK(warnings.empty());
+  return poses;
 }
 
 // Independently of eval: the mean over frames of the mean vertex distance.
@@ -183,8 +188,10 @@ TEST_CASE("eval: poses.json files that do not fit the bundle are rejected, namin
   const std::string good = copvk::test::read_file(file);
   const auto rejected = [&](const std::string& text) {
     std::ofstream(tmp / "bad.json") << text;
-    return copvk::test::error_message(
-        [&] { copvk::results::read_poses_json(tmp / "bad.json", b); });
+    std::vector<std::string> warnings;
+    return copvk::test::error_message([&] {
+      copvk::results::read_poses_json(tmp / "bad.json", b, copvk::hit::bundle_sha256(b), warnings);
+    });
   };
   auto doc = nlohmann::json::parse(good);
   CHECK_THAT(rejected("{"), Catch::Contains("not valid JSON"));
@@ -206,6 +213,44 @@ TEST_CASE("eval: poses.json files that do not fit the bundle are rejected, namin
   auto scale = doc;
   scale["frames"][1]["scale"] = -1;
   CHECK_THAT(rejected(scale.dump()), Catch::Contains("frames[1].scale"));
+}
+
+TEST_CASE("eval: poses made from another bundle are refused, even where frames and segments fit",
+          "[eval]") {
+  copvk::test::TempDir tmp;
+  const auto b = generated(tmp, "mug", 16, "static:8,stable:8");
+  poses_of(b, tmp, Isometry3d::Identity(), Vector3d::Zero());
+  const auto file = tmp / "poses.json";
+  // The same bundle but for one file's content: its name in hit.json.
+  std::filesystem::copy(tmp / "hit", tmp / "other", std::filesystem::copy_options::recursive);
+  auto doc = nlohmann::json::parse(copvk::test::read_file(tmp / "other" / "hit.json"));
+  doc["name"] = "another timeline";
+  std::ofstream(tmp / "other" / "hit.json") << doc.dump();
+  const auto other = copvk::hit::load_bundle(tmp / "other");
+  REQUIRE(other.frames.size() == b.frames.size());
+  REQUIRE(other.segments.size() == b.segments.size());
+  const std::string other_sha256 = copvk::hit::bundle_sha256(other);
+  CHECK(other_sha256 != copvk::hit::bundle_sha256(b));
+  CHECK(other_sha256.size() == 64);
+  std::vector<std::string> warnings;
+  CHECK_THAT(copvk::test::error_message(
+                 [&] { copvk::results::read_poses_json(file, other, other_sha256, warnings); }),
+             Catch::Contains("bundle.sha256: these poses were made from the bundle \"" + b.name) &&
+                 Catch::Contains("not from " + (tmp / "other").string()));
+  // The digest sees a file's bytes, not only hit.json.
+  std::filesystem::copy(tmp / "hit", tmp / "third", std::filesystem::copy_options::recursive);
+  const auto third = copvk::hit::load_bundle(tmp / "third");
+  CHECK(copvk::hit::bundle_sha256(third) == copvk::hit::bundle_sha256(b));
+  std::ofstream(third.files.front(), std::ios::app) << " ";
+  CHECK(copvk::hit::bundle_sha256(third) != copvk::hit::bundle_sha256(b));
+  // A poses.json from before the digest: read, with a warning that it could not be checked.
+  auto old = nlohmann::json::parse(copvk::test::read_file(file));
+  old.erase("bundle");
+  std::ofstream(tmp / "old.json") << old.dump();
+  CHECK(copvk::results::read_poses_json(tmp / "old.json", other, other_sha256, warnings).size() ==
+        old["frames"].size());
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0], Catch::Contains("names no bundle"));
 }
 
 TEST_CASE("eval: the real HOT3D sample's own poses", "[data]") {

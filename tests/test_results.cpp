@@ -1,9 +1,13 @@
 // The files a run writes (docs/format.md, "Outputs"), on the fixture bundle.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "hit/bundle.h"
@@ -80,9 +84,11 @@ TEST_CASE("poses: every frame once, optimised frames kept, the rest interpolated
     for (int k = 0; k < 16; ++k) CHECK(id[k] == Approx(results::identity4()[k]).margin(1e-12));
   }
 
-  results::write_poses_json(dir / "poses.json", poses);
+  results::write_poses_json(dir / "poses.json", poses, {"mug_1", std::string(64, 'a')});
   const auto doc = nlohmann::json::parse(test::read_file(dir / "poses.json"));
-  CHECK(doc["copvk_poses"] == 1);
+  CHECK(doc["copvk_poses"] == 1.1);
+  CHECK(doc["bundle"]["name"] == "mug_1");
+  CHECK(doc["bundle"]["sha256"] == std::string(64, 'a'));
   REQUIRE(doc["frames"].size() == 6);
   CHECK(doc["frames"][2]["T_hand_from_object"].is_null());
   CHECK(doc["frames"][3]["T_hand_from_object"].size() == 16);
@@ -243,27 +249,89 @@ TEST_CASE("scene.glb: an animated glTF binary the specification accepts", "[resu
                     Contains("increase strictly"));
 }
 
-TEST_CASE("run files: segments.json, run.json and DONE last", "[results]") {
+TEST_CASE("run files: an output is replaced whole, only when a run finishes", "[results]") {
+  const auto put = [](const std::filesystem::path& file, const std::string& text) {
+    std::ofstream(file) << text;
+  };
   test::TempDir dir;
   const auto out = dir / "out";
-  results::begin_output(out);
-  CHECK(std::filesystem::is_directory(out / "overlays"));
-  results::write_done(out);
-  results::begin_output(out);  // a new run into the same directory: no stale DONE
-  CHECK_FALSE(std::filesystem::exists(out / "DONE"));
-  CHECK(std::filesystem::exists(out / ".copvk-output"));
+  namespace fs = std::filesystem;
+  {
+    results::RunOutput first(out);
+    CHECK(fs::is_directory(first.dir() / "overlays"));
+    CHECK(fs::exists(first.dir() / ".copvk-output"));
+    CHECK_FALSE(fs::exists(out));  // nothing at OUT until the run finishes
+    put(first.dir() / "overlays" / "105.png", "first run's frame 105");
+    put(first.dir() / "poses.json", "first");
+    first.finish();
+  }
+  CHECK(fs::exists(out / "DONE"));
+  {
+    results::RunOutput failing(out);
+    put(failing.dir() / "poses.json", "second, never finished");
+    // While it runs, the earlier output is complete and untouched, and nobody else may write.
+    CHECK(test::read_file(out / "poses.json") == "first");
+    CHECK(fs::exists(out / "DONE"));
+    CHECK_THAT(test::error_message([&] { results::RunOutput{out}; }),
+               Contains(out.string() + ": copvk (pid ") && Contains("is writing this output"));
+  }  // fails: destroyed without finish()
+  CHECK(test::read_file(out / "poses.json") == "first");
+  CHECK(fs::exists(out / "DONE"));
+  {
+    results::RunOutput second(out);
+    put(second.dir() / "poses.json", "second");
+    second.finish();
+  }
+  CHECK(test::read_file(out / "poses.json") == "second");
+  CHECK_FALSE(fs::exists(out / "overlays" / "105.png"));  // no file of the earlier run
+  CHECK(fs::exists(out / "DONE"));
+  // Nothing is left beside OUT but the user's own files.
+  std::vector<std::string> beside;
+  for (const auto& e : fs::directory_iterator(dir.path())) beside.push_back(e.path().filename());
+  std::sort(beside.begin(), beside.end());
+  CHECK(beside == std::vector<std::string>{"out"});
+
   // Never into someone's own files, nor into the current directory by an empty -o.
   const auto own = dir / "own";
-  std::filesystem::create_directories(own);
+  fs::create_directories(own);
   dir.write("own/poses.json", "my own poses");
-  CHECK_THAT(test::error_message([&] { results::begin_output(own); }),
-             Contains(own.string() + ": a folder that is not a copvk run's output"));
+  CHECK_THAT(test::error_message([&] { results::RunOutput{own}; }),
+             Contains(own.string() + ": a folder that is not a copvk output"));
   CHECK(test::read_file(own / "poses.json") == "my own poses");
-  CHECK_THAT(test::error_message([&] { results::begin_output(""); }),
+  CHECK_THAT(test::error_message([&] { results::RunOutput{""}; }),
              Contains("-o: expected an output directory, got an empty path"));
   dir.write("own/run.json", "{}");  // an output of a copvk from before the marker
-  results::begin_output(own);
-  CHECK(std::filesystem::exists(own / ".copvk-output"));
+  results::RunOutput(own).finish();
+  CHECK(fs::exists(own / ".copvk-output"));
+  CHECK_FALSE(fs::exists(own / "poses.json"));
+}
+
+TEST_CASE("run files: a writer that died leaves no lock and no staging behind", "[results]") {
+  test::TempDir dir;
+  const auto out = dir / "out";
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    results::RunOutput dying(out);
+    _exit(0);  // as if killed: no destructor, no finish
+  }
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  namespace fs = std::filesystem;
+  CHECK(fs::exists(dir / ".out.lock"));  // the file stays; the kernel dropped its lock
+  CHECK(fs::exists(dir / (".out.partial-" + std::to_string(child))));
+  {
+    results::RunOutput next(out);
+    CHECK_FALSE(fs::exists(dir / (".out.partial-" + std::to_string(child))));
+    next.finish();
+  }
+  CHECK(fs::exists(out / "DONE"));
+}
+
+TEST_CASE("run files: segments.json, run.json and DONE", "[results]") {
+  test::TempDir dir;
+  const auto out = dir / "out";
+  std::filesystem::create_directories(out);
   results::SegmentReport s;
   s.type = "stable";
   s.first = 101;

@@ -56,7 +56,11 @@ void add_eval_command(CLI::App& app) {
     std::vector<eval::RunMetrics> runs;
     for (std::size_t i = 0; i < pairs->size(); i += 2) {
       const hit::Bundle bundle = hit::load_bundle((*pairs)[i + 1], *load);
-      const auto poses = results::read_poses_json(poses_file((*pairs)[i]), bundle);
+      std::vector<std::string> warnings;
+      const auto poses = results::read_poses_json(poses_file((*pairs)[i]), bundle,
+                                                  hit::bundle_sha256(bundle), warnings);
+      for (const std::string& w : bundle.warnings) std::cerr << "copvk: warning: " << w << "\n";
+      for (const std::string& w : warnings) std::cerr << "copvk: warning: " << w << "\n";
       runs.push_back(eval::evaluate_run(context, bundle, poses));
     }
     const auto summaries = eval::summarise_runs(runs);

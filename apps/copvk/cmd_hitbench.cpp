@@ -138,7 +138,8 @@ void add_hitbench_command(CLI::App& app) {
         const auto poses = results::complete_poses(bundle, cop::pose_samples(run));
         const fs::path dir = out / "runs" / r.method / hits[i].name;
         fs::create_directories(dir);
-        results::write_poses_json(dir / "poses.json", poses);
+        results::write_poses_json(dir / "poses.json", poses,
+                                  {bundle.name, hit::bundle_sha256(bundle)});
         const auto reports = cop::segment_reports(bundle, run);
         results::write_segments_json(dir / "segments.json", reports);
         results::write_done(dir);

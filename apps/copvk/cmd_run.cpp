@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "bench_timing.h"
+#include "bundle_options.h"
 #include "commands.h"
 #include "cop/cop_run.h"
 #include "cop/grasp_priors_file.h"
@@ -24,6 +25,7 @@ namespace fs = std::filesystem;
 struct RunArgs {
   std::string bundle, out, method = "cop", priors = COPVK_DEFAULT_PRIORS, device, progress = "auto";
   SolverOptions solver;
+  hit::LoadOptions load;
 };
 
 }  // namespace
@@ -37,6 +39,7 @@ void add_run_command(CLI::App& app) {
       ->required();
   cmd->add_option("--method", a->method, "cop, cop-noprop, dynamic, rigid or homan");
   add_solver_options(*cmd, a->solver);
+  add_bundle_options(*cmd, a->load);
   cmd->add_option("--priors", a->priors,
                   "Stable-grasp priors file (docs/format.md); '' for rotations spread over SO(3)");
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
@@ -48,7 +51,7 @@ void add_run_command(CLI::App& app) {
     if (!method) fail_input("--method \"" + a->method + "\": expected " + cop::method_names());
     settings.method = *method;
     results::Progress progress(results::parse_progress_mode(a->progress));
-    const hit::Bundle bundle = hit::load_bundle(a->bundle);
+    const hit::Bundle bundle = hit::load_bundle(a->bundle, a->load);
     for (const std::string& w : bundle.warnings) std::cerr << "copvk: warning: " << w << "\n";
     // '' asks for the SO(3) spread; the shipped file may be missing from an installed copvk.
     std::optional<cop::GraspPriors> priors;
@@ -59,8 +62,8 @@ void add_run_command(CLI::App& app) {
     ContextOptions context_options;
     context_options.device = a->device;
     const Context context(context_options);
-    const fs::path out = a->out;
-    results::begin_output(out);
+    results::RunOutput output(a->out);
+    const fs::path& out = output.dir();
     const auto result = cop::run_cop(context, bundle, settings, [&](const cop::CopProgress& p) {
       stop_if_interrupted();
       progress.update({"step", p.visit, p.visits,
@@ -69,7 +72,7 @@ void add_run_command(CLI::App& app) {
     });
     const double solve_s = seconds_since(start);
     const auto poses = results::complete_poses(bundle, cop::pose_samples(result));
-    results::write_poses_json(out / "poses.json", poses);
+    results::write_poses_json(out / "poses.json", poses, {bundle.name, hit::bundle_sha256(bundle)});
     results::write_segments_json(out / "segments.json", cop::segment_reports(bundle, result));
     cop::write_overlays(context, bundle, poses, out / "overlays");
     stop_if_interrupted();
@@ -101,10 +104,10 @@ void add_run_command(CLI::App& app) {
     info.timings_s.emplace_back("optimisation", solve_s);
     info.timings_s.emplace_back("total", seconds_since(start));
     results::write_run_json(out / "run.json", info);
-    results::write_done(out);
+    output.finish();
     progress.finish("copvk run: " + std::to_string(bundle.segments.size()) + " segments in " +
                     std::to_string(int(seconds_since(start))) + " s");
-    std::cout << "wrote " << out.string() << ": poses.json, segments.json, overlays/, scene.glb\n";
+    std::cout << "wrote " << a->out << ": poses.json, segments.json, overlays/, scene.glb\n";
   });
 }
 

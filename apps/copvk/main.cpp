@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <new>
 
 #include "commands.h"
 #include "copvk/engine/error.h"
@@ -41,8 +42,12 @@ int main(int argc, char** argv) {
       case copvk::ErrorKind::Numerical:
         return 4;
     }
+  } catch (const std::bad_alloc&) {
+    std::cerr << "copvk: error: out of memory (inputs within docs/format.md's limits can still "
+                 "need more than this machine has; try a smaller --render-size or --frames)\n";
+    return 5;
   } catch (const std::exception& e) {
-    std::cerr << "copvk: error: " << e.what() << "\n";
+    std::cerr << "copvk: error: internal error, please report it: " << e.what() << "\n";
     return 1;
   }
   return 0;

@@ -5,6 +5,7 @@ add_library(copvk_hit STATIC
   json_fields.cpp
   hand_topology.cpp
   load_bundle.cpp
+  bundle_digest.cpp
   published_timelines.cpp
   grasp_timeline.cpp
   ground_truth_geometry.cpp

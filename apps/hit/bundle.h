@@ -99,6 +99,8 @@ struct Bundle {
   // Unit, world frame: against gravity. Absent: not declared (copvk then assumes +z).
   std::optional<std::array<double, 3>> world_up;
   std::vector<std::string> warnings;
+  std::filesystem::path json_file;           // the hit.json read
+  std::vector<std::filesystem::path> files;  // every file it names, in the order read
 };
 
 // The bundle's world up, or +z where it declares none.
@@ -114,5 +116,10 @@ struct LoadOptions {
 // Throws copvk::Error (InvalidInput) listing every problem found, each naming the file, the
 // JSON path and what was expected.
 Bundle load_bundle(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// SHA-256 over hit.json and every file it names, each with its name relative to the bundle:
+// what a run's poses.json records, so that `eval` knows the poses were made from this bundle.
+// Reads the files again; throws copvk::Error (InvalidInput) naming one that cannot be read.
+std::string bundle_sha256(const Bundle& bundle);
 
 }  // namespace copvk::hit

@@ -43,6 +43,7 @@ class Loader {
   Loader(const fs::path& directory, const fs::path& json_file, const LoadOptions& options)
       : f(problems, json_file), json_file_(json_file), options_(options) {
     bundle.directory = directory;
+    bundle.json_file = json_file;
   }
 
   Bundle load() {
@@ -104,6 +105,7 @@ class Loader {
       f.problem(at, "names " + file.string() + ", which does not exist");
       return std::nullopt;
     }
+    bundle.files.push_back(file);
     return file;
   }
 

@@ -6,9 +6,11 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # tiny_gltf.h includes <nlohmann/json.hpp>
+find_package(OpenSSL REQUIRED)  # SHA-256 of bundles (io/sha256.h)
 
 add_library(copvk_io STATIC
   atomic_file.cpp
+  output_lock.cpp
   staged_directory.cpp
   image_io.cpp
   input_file.cpp
@@ -17,6 +19,7 @@ add_library(copvk_io STATIC
   mesh_obj.cpp
   npy.cpp
   npz.cpp
+  sha256.cpp
   mano_io.cpp
   umetrack_io.cpp
   hot3d_io.cpp
@@ -28,5 +31,5 @@ target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(copvk_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(copvk_io
   PUBLIC copvk::engine copvk::optim
-  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB OpenSSL::Crypto)
 target_compile_options(copvk_io PRIVATE -Wall -Wextra)

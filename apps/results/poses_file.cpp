@@ -122,7 +122,8 @@ std::vector<FramePose> complete_poses(const hit::Bundle& bundle,
   return poses;
 }
 
-void write_poses_json(const std::filesystem::path& file, const std::vector<FramePose>& poses) {
+void write_poses_json(const std::filesystem::path& file, const std::vector<FramePose>& poses,
+                      const MadeFrom& made_from) {
   nlohmann::json frames = nlohmann::json::array();
   for (const FramePose& p : poses)
     frames.push_back(
@@ -135,8 +136,11 @@ void write_poses_json(const std::filesystem::path& file, const std::vector<Frame
          {"T_hand_from_object",
           p.T_hand_from_object ? matrix_json(*p.T_hand_from_object) : nlohmann::json(nullptr)},
          {"scale", p.scale}});
-  io::write_text_file_atomic(file,
-                             nlohmann::json{{"copvk_poses", 1}, {"frames", frames}}.dump(1) + "\n");
+  const nlohmann::json doc = {
+      {"copvk_poses", 1.1},
+      {"bundle", {{"name", made_from.bundle_name}, {"sha256", made_from.bundle_sha256}}},
+      {"frames", frames}};
+  io::write_text_file_atomic(file, doc.dump(1) + "\n");
 }
 
 }  // namespace copvk::results

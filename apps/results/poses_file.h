@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hit/bundle.h"
@@ -39,9 +40,15 @@ struct FramePose {
 std::vector<FramePose> complete_poses(const hit::Bundle& bundle,
                                       const std::vector<PoseSample>& samples);
 
-// {"copvk_poses": 1, "frames": [{"frame", "segment", "optimised", "mask_only",
-// "T_world_from_object", "T_camera_from_object", "T_hand_from_object" (or null), "scale"}]},
-// written atomically.
-void write_poses_json(const std::filesystem::path& file, const std::vector<FramePose>& poses);
+// The bundle poses were made from: its name and hit::bundle_sha256.
+struct MadeFrom {
+  std::string bundle_name, bundle_sha256;
+};
+
+// {"copvk_poses": 1.1, "bundle": {"name", "sha256"}, "frames": [{"frame", "segment",
+// "optimised", "mask_only", "T_world_from_object", "T_camera_from_object",
+// "T_hand_from_object" (or null), "scale"}]}, written atomically.
+void write_poses_json(const std::filesystem::path& file, const std::vector<FramePose>& poses,
+                      const MadeFrom& made_from);
 
 }  // namespace copvk::results

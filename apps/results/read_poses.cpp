@@ -11,8 +11,38 @@ namespace copvk::results {
 
 using nlohmann::json;
 
-std::vector<FramePose> read_poses_json(const std::filesystem::path& file,
-                                       const hit::Bundle& bundle) {
+namespace {
+
+void check_made_from(const json& doc, const std::filesystem::path& file, const hit::Bundle& bundle,
+                     const std::string& bundle_sha256, hit::JsonFields& f,
+                     std::vector<std::string>& warnings) {
+  const json* made_from = f.member(doc, "bundle", "", false);
+  if (!made_from) {
+    warnings.push_back(file.string() +
+                       ": names no bundle (written by a copvk before 1.1); cannot check that it "
+                       "was made from " +
+                       bundle.directory.string());
+    return;
+  }
+  if (!made_from->is_object()) {
+    f.problem("bundle", "expected {\"name\", \"sha256\"}, got " + hit::describe(*made_from));
+    return;
+  }
+  const auto name = f.string(*made_from, "name", "bundle"),
+             sha256 = f.string(*made_from, "sha256", "bundle");
+  if (!name || !sha256 || *sha256 == bundle_sha256) return;
+  f.problem("bundle.sha256", "these poses were made from the bundle \"" + *name + "\" (sha256 " +
+                                 sha256->substr(0, 12) + "...), not from " +
+                                 bundle.directory.string() + " (\"" + bundle.name + "\", sha256 " +
+                                 bundle_sha256.substr(0, 12) +
+                                 "...); expected the bundle the run read");
+}
+
+}  // namespace
+
+std::vector<FramePose> read_poses_json(const std::filesystem::path& file, const hit::Bundle& bundle,
+                                       const std::string& bundle_sha256,
+                                       std::vector<std::string>& warnings) {
   const json doc = hit::read_json_file(file, "poses file");
   hit::Problems problems;
   hit::JsonFields f(problems, file);
@@ -29,6 +59,8 @@ std::vector<FramePose> read_poses_json(const std::filesystem::path& file,
     f.problem("frames", "expected an array of frame records, got " + hit::describe(*frames));
     frames = nullptr;
   }
+  problems.throw_if_any(title);
+  check_made_from(doc, file, bundle, bundle_sha256, f, warnings);
   problems.throw_if_any(title);
 
   std::map<std::int64_t, std::size_t> index_of;  // source frame number -> bundle frame index

@@ -10,26 +10,32 @@ using nlohmann::json;
 
 constexpr const char* kOutputMarker = ".copvk-output";
 
-void begin_output(const fs::path& out) {
-  std::error_code ec;
+namespace {
+
+const fs::path& non_empty(const fs::path& out) {
   if (out.empty()) fail_input("-o: expected an output directory, got an empty path");
-  // A folder of someone's own files is never written into: only a new or empty one, or an
-  // earlier run's output (its marker, or run.json from before the marker existed).
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec))
-      fail_input(out.string() + ": exists and is not a directory (expected an output directory)");
-    const bool empty = fs::directory_iterator(out, ec) == fs::directory_iterator();
-    if (!empty && !fs::exists(out / kOutputMarker, ec) && !fs::exists(out / "run.json", ec))
-      fail_input(out.string() +
-                 ": a folder that is not a copvk run's output (no .copvk-output or run.json); "
-                 "expected a new or empty folder, or an earlier run's output");
-  }
-  fs::create_directories(out / "overlays", ec);
-  if (ec) fail_input(out.string() + ": cannot create the output directory: " + ec.message());
-  fs::remove(out / "DONE", ec);
-  if (ec)
-    fail_input((out / "DONE").string() + ": cannot remove an earlier run's DONE: " + ec.message());
-  io::write_text_file_atomic(out / kOutputMarker, "a copvk run's output (docs/format.md)\n");
+  return out;
+}
+
+// Before .copvk-output existed, an output was known by its run.json.
+std::string output_marker(const fs::path& out) {
+  std::error_code ec;
+  return fs::exists(out / kOutputMarker, ec) || !fs::exists(out / "run.json", ec) ? kOutputMarker
+                                                                                  : "run.json";
+}
+
+}  // namespace
+
+RunOutput::RunOutput(const fs::path& out) : staged_(non_empty(out), output_marker(out)) {
+  std::error_code ec;
+  fs::create_directories(dir() / "overlays", ec);
+  if (ec) fail_input(dir().string() + ": cannot create overlays/: " + ec.message());
+  io::write_text_file_atomic(dir() / kOutputMarker, "a copvk run's output (docs/format.md)\n");
+}
+
+void RunOutput::finish() {
+  write_done(dir());
+  staged_.commit();
 }
 
 void write_segments_json(const fs::path& file, const std::vector<SegmentReport>& segments) {

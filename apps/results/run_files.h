@@ -1,6 +1,6 @@
 #pragma once
-// The rest of a run's output directory (docs/format.md, "Outputs"): segments.json, run.json
-// and DONE, which is written last so that an interrupted run never looks complete.
+// A run's output directory (docs/format.md, "Outputs") and its files besides poses and
+// overlays: segments.json, run.json and DONE, written last.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "io/staged_directory.h"
 
 namespace copvk::results {
 
@@ -43,10 +45,23 @@ struct RunInfo {
   std::vector<std::pair<std::string, double>> timings_s;
 };
 
-// Makes OUT and OUT/overlays, marks OUT as a copvk output (.copvk-output) and removes a DONE
-// left by an earlier run, before anything else. Refuses an empty path, and a non-empty OUT that
-// is not an earlier run's output (neither the marker nor run.json).
-void begin_output(const std::filesystem::path& out);
+// A run's output directory, written whole (io/staged_directory.h): the run writes into dir(),
+// and OUT holds the earlier run's complete output, untouched, until finish() replaces it. A
+// failed or interrupted run leaves OUT as it was; a finished one holds no earlier run's file.
+class RunOutput {
+ public:
+  // Refuses an empty path, a non-empty OUT that is not an earlier run's output (neither
+  // .copvk-output nor, from before the marker, run.json), and an OUT another run is writing.
+  // Makes dir() with overlays/ and the marker.
+  explicit RunOutput(const std::filesystem::path& out);
+
+  const std::filesystem::path& dir() const { return staged_.path(); }
+  // Writes DONE, last, and puts the output in OUT's place.
+  void finish();
+
+ private:
+  io::StagedDirectory staged_;
+};
 void write_segments_json(const std::filesystem::path& file,
                          const std::vector<SegmentReport>& segments);
 void write_run_json(const std::filesystem::path& file, const RunInfo& run);

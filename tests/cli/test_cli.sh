@@ -188,6 +188,38 @@ run 2 "$dir/none: does not exist" run "$dir/none" -o "$dir/cop3"
 run 2 "$dir/nope.json: cannot open the priors file" run "$dir/synth" -o "$dir/cop5" --priors "$dir/nope.json"
 interrupt_after 4 run "$dir/synth" -o "$dir/cop4" --iters 100000 --progress none
 [ ! -e "$dir/cop4/DONE" ] || fail "an interrupted run wrote DONE"
+# An output is replaced whole: an interrupted run into a complete one leaves it complete and
+# as it was; while a run writes an output, a second one is refused.
+before=$(cat "$dir/cop/DONE" "$dir/cop/poses.json" "$dir/cop/segments.json" | md5sum)
+interrupt_after 4 run "$dir/synth" -o "$dir/cop" --iters 100000 --progress none
+after=$(cat "$dir/cop/DONE" "$dir/cop/poses.json" "$dir/cop/segments.json" | md5sum)
+[ "$before" = "$after" ] || fail "an interrupted run changed the earlier complete output"
+ls -a "$dir" | grep -q '^\.cop\.partial-' && fail "an interrupted run left its staging folder"
+"$copvk" run "$dir/synth" -o "$dir/cop" --iters 100000 --progress none >/dev/null 2>&1 &
+writer=$!
+for _ in $(seq 100); do [ -e "$dir/.cop.lock" ] && break; sleep 0.1; done
+run 2 "$dir/cop: copvk (pid $writer on .*) is writing this output" run "$dir/synth" -o "$dir/cop" --iters 2 --progress none
+kill -TERM "$writer"
+wait "$writer"
+[ "$before" = "$(cat "$dir/cop/DONE" "$dir/cop/poses.json" "$dir/cop/segments.json" | md5sum)" ] ||
+  fail "a terminated run changed the earlier complete output"
+# eval knows the bundle a run's poses came from, even where frames and segments fit another.
+cp -r "$dir/synth" "$dir/renamed"
+sed -i 's/"name": *"synth_mug_seed4"/"name": "renamed"/' "$dir/renamed/hit.json"
+run 2 "bundle.sha256: these poses were made from the bundle \"synth_mug_seed4\"" eval "$dir/cop" "$dir/renamed"
+# Paths in a bundle stay inside it unless the user allows otherwise.
+cp -r "$dir/synth" "$dir/outside"
+mv "$dir/outside/object.obj" "$dir/object-elsewhere.obj"
+sed -i 's#"mesh": *"object.obj"#"mesh": "../object-elsewhere.obj"#' "$dir/outside/hit.json"
+run 2 "object.mesh: names ../object-elsewhere.obj, which resolves outside the bundle" validate "$dir/outside"
+run 0 "ok: synth_mug_seed4" validate "$dir/outside" --allow-outside-paths
+# Out of memory is its own exit code: a 250 MB hit.json (within the JSON limit) under a 600 MB
+# address space.
+mkdir -p "$dir/oom" && truncate -s 250M "$dir/oom/hit.json"
+bash -c 'ulimit -v 600000 && exec "$@"' _ "$copvk" validate "$dir/oom" >"$dir/out" 2>&1
+code=$?
+{ [ "$code" -eq 5 ] && grep -q "copvk: error: out of memory" "$dir/out"; } ||
+  fail "validate out of memory exited $code, expected 5: $(head -c 300 "$dir/out")"
 # hitbench: a tiny fixed set, every method's runs and tables; with every initialisation run to
 # the end, propagation only adds starts, so COP's chosen start never has a lower IoU than
 # COP without propagation in any segment.
