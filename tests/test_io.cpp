@@ -23,6 +23,8 @@
 
 #include <zlib.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include "copvk/engine/error.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"
@@ -644,6 +646,34 @@ TEST_CASE("Images and text: a write the disk refuses never reaches the target's 
   CHECK(copvk::io::read_image(dir / "overlay.png").width == 200);
 }
 
+TEST_CASE("Images: a 16-bit PNG reads as its values over 65535, byte order included", "[io]") {
+  // Written by hand (PNG 1.2): one row of three 16-bit grey pixels, big-endian in the file.
+  const auto chunk = [](std::string& png, const char* type, const std::string& data) {
+    const auto be32 = [](std::uint32_t v) {
+      return std::string{char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+    };
+    const std::string body = std::string(type, 4) + data;
+    png += be32(std::uint32_t(data.size())) + body +
+           be32(std::uint32_t(crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size())));
+  };
+  const std::string row{'\0', '\x00', '\x00', '\x01', '\x02', '\xff', '\xff'};  // filter 0
+  uLongf packed_size = compressBound(row.size());
+  std::string packed(packed_size, '\0');
+  REQUIRE(compress(reinterpret_cast<Bytef*>(packed.data()), &packed_size,
+                   reinterpret_cast<const Bytef*>(row.data()), row.size()) == Z_OK);
+  packed.resize(packed_size);
+  std::string png = "\x89PNG\r\n\x1a\n";
+  chunk(png, "IHDR", std::string{0, 0, 0, 3, 0, 0, 0, 1, 16, 0, 0, 0, 0});
+  chunk(png, "IDAT", packed);
+  chunk(png, "IEND", "");
+  TempDir dir;
+  const auto image = copvk::io::read_image(dir.write("deep.png", png), copvk::io::ImageSize{3, 1});
+  REQUIRE(image.channels == 1);
+  CHECK(image.pixels[0] == 0.0f);
+  CHECK(image.pixels[1] == Approx(0x0102 / 65535.0).epsilon(1e-6));
+  CHECK(image.pixels[2] == 1.0f);
+}
+
 TEST_CASE("Images: EXR and TIFF round trips are exact 32-bit float", "[io]") {
   const std::string name = GENERATE(as<std::string>{}, "depth.exr", "depth.tif", "depth.TIFF");
   TempDir dir;
@@ -695,6 +725,37 @@ TEST_CASE("Images: errors name the file", "[io]") {
     const fs::path file = dir.write("fake.png", "this is text");
     CHECK_THAT(error_message([&] { copvk::io::read_image(file); }), Contains(file.string()));
   }
+}
+
+TEST_CASE("Images: JPEG, PNG, TIFF and OpenEXR by their first bytes; nothing else is decoded",
+          "[io][hostile]") {
+  TempDir dir;
+  // Written by OpenImageIO itself, as a user's tool would.
+  const auto write = [&](const std::string& name) {
+    const fs::path file = dir / name;
+    auto out = OIIO::ImageOutput::create(file.string());
+    REQUIRE(out);
+    std::vector<unsigned char> pixels(16 * 8 * 3);
+    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = (i % 3 == 0) ? 200 : 0;
+    REQUIRE(out->open(file.string(), OIIO::ImageSpec(16, 8, 3, OIIO::TypeDesc::UINT8)));
+    REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+    out->close();
+    return file;
+  };
+  const auto frame = copvk::io::read_image(write("frame.jpg"), copvk::io::ImageSize{16, 8});
+  CHECK(frame.channels == 3);
+  CHECK(frame.pixels[0] == Approx(200 / 255.0).margin(0.03));  // lossy
+  // A JPEG named .png is still read as the JPEG it is.
+  fs::copy_file(dir / "frame.jpg", dir / "named.png");
+  CHECK(copvk::io::read_image(dir / "named.png").width == 16);
+  // A BMP or a camera-raw file never reaches a decoder, whatever it is named.
+  const fs::path bmp = write("mask.bmp");
+  fs::copy_file(bmp, dir / "mask-bmp.png");
+  for (const fs::path& file : {bmp, dir / "mask-bmp.png"})
+    CHECK_THAT(
+        error_message([&] { copvk::io::read_image(file); }),
+        Contains(file.string()) &&
+            Contains("is not a PNG, JPEG, TIFF or OpenEXR image (judged by its first bytes)"));
 }
 
 TEST_CASE("Atomic text files", "[io]") {

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <initializer_list>
 #include <string>
 #include <system_error>
 
@@ -45,14 +47,39 @@ std::vector<std::uint8_t> to_8bit(const std::vector<float>& values) {
   return bytes;
 }
 
+// The format a file's first bytes announce, as OIIO names it; nullptr for any other.
+const char* image_format(const fs::path& path) {
+  unsigned char magic[4] = {};
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(magic), sizeof magic);
+  if (in.gcount() < 4) return nullptr;
+  const auto starts = [&](std::initializer_list<unsigned char> bytes) {
+    return std::equal(bytes.begin(), bytes.end(), magic);
+  };
+  if (starts({0x89, 'P', 'N', 'G'})) return "png";
+  if (starts({0xff, 0xd8, 0xff})) return "jpeg";
+  if (starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42}) || starts({'I', 'I', 43, 0}) ||
+      starts({'M', 'M', 0, 43}))
+    return "tiff";  // classic or BigTIFF
+  if (starts({0x76, 0x2f, 0x31, 0x01})) return "openexr";
+  return nullptr;
+}
+
 }  // namespace
 
 Image read_image(const fs::path& path, const std::optional<ImageSize>& expected) {
   std::error_code ec;
   if (!fs::exists(path, ec)) fail_file(path, "image file not found");
   require_regular_file(path, "image");
-  auto input = OIIO::ImageInput::open(path.string());
-  if (!input) fail_file(path, "cannot read image: " + OIIO::geterror());
+  const char* format = image_format(path);
+  if (!format)
+    fail_file(path, "is not a PNG, JPEG, TIFF or OpenEXR image (judged by its first bytes)");
+  // Only that format's reader sees the file: OIIO would otherwise try every plugin it has
+  // (camera raw, DICOM, video, ...) on a file its own reader rejects.
+  auto input = OIIO::ImageInput::create(format);
+  OIIO::ImageSpec opened;
+  if (!input || !input->open(path.string(), opened))
+    fail_file(path, "cannot read image: " + (input ? input->geterror() : OIIO::geterror()));
 
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.deep || spec.depth > 1)
@@ -86,10 +113,20 @@ Image read_image(const fs::path& path, const std::optional<ImageSize>& expected)
   image.width = spec.width;
   image.height = spec.height;
   image.channels = spec.nchannels;
-  image.pixels.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data())) {
-    fail_file(path, "cannot read image pixels: " + input->geterror());
-  }
+  const std::size_t values = std::size_t(spec.width) * spec.height * spec.nchannels;
+  image.pixels.resize(values);
+  // Scanlines of one pixel format: read them as stored and convert here. OIIO's read_image
+  // stages every read through a 64 MiB buffer, whatever the image's size (OIIO 2.4).
+  const bool uniform = spec.channelformats.empty() && spec.tile_width == 0;
+  std::vector<unsigned char> stored(uniform ? values * spec.format.size() : 0);
+  const bool read =
+      uniform
+          ? input->read_native_scanlines(0, 0, spec.y, spec.y + spec.height, spec.z, 0,
+                                         spec.nchannels, stored.data()) &&
+                OIIO::convert_pixel_values(spec.format, stored.data(), OIIO::TypeDesc::FLOAT,
+                                           image.pixels.data(), int(values))
+          : input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data());
+  if (!read) fail_file(path, "cannot read image pixels: " + input->geterror());
   input->close();
   return image;
 }
