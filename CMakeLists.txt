@@ -18,6 +18,17 @@ if(COPVK_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(COPVK_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
+if(COPVK_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "COPVK_BUILD_FUZZERS needs clang (libFuzzer): CXX=clang++")
+  endif()
+  # Everything is instrumented for coverage; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
@@ -34,6 +45,9 @@ endif()
 if(COPVK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(COPVK_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(CMakePackageConfigHelpers)

@@ -8,6 +8,7 @@ packages=(
   libglm-dev libeigen3-dev libtinygltf-dev libopenimageio-dev libmeshoptimizer-dev
   catch2 libcli11-dev nlohmann-json3-dev
   zlib1g-dev libssl-dev python3-numpy python3-scipy
+  clang libclang-rt-14-dev llvm-14
 )
 missing=()
 for p in "${packages[@]}"; do

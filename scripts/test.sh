@@ -13,7 +13,8 @@
 # cases run under the sanitizers too). The sanitizer build keeps line tables only (-g1): full
 # debug information took a test file 60 s to compile under the sanitizers, line tables 35 s,
 # and stack traces still name files and lines. Both builds are unity builds, as scripts/build.sh
-# explains, except the test binary (tests/CMakeLists.txt).
+# explains, except the test binary (tests/CMakeLists.txt). Last, the libFuzzer targets (clang,
+# build-fuzz/) replay their regression cases and fuzz a short while each.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -27,3 +28,7 @@ export UBSAN_OPTIONS=print_stacktrace=1
 (cd build-sanitize && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j "$(nproc)")
 ASAN_OPTIONS=detect_leaks=1 COPVK_VALIDATION=1 \
   build-sanitize/tests/copvk_tests "[io],[hit],[results]"
+
+# The fuzzers (scripts/fuzz.sh, docs/fuzzing.md): every input that once was a finding, then
+# each target for 20 s from the seeds; any finding fails the suite.
+bash scripts/fuzz.sh --seconds 20 --parallel "$(nproc)"

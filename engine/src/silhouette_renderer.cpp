@@ -237,13 +237,15 @@ struct SilhouetteRenderer::Impl {
   }
 
   void add_timings() {
-    for (const auto& [name, ms] : stream.timings()) {
+    for (const auto& timing : stream.timings()) {
+      // A named copy: clang 14 cannot capture a structured binding in a lambda.
+      const auto& name = timing.first;
       auto it = std::find_if(stats.gpu_ms.begin(), stats.gpu_ms.end(),
                              [&](const auto& e) { return e.first == name; });
       if (it == stats.gpu_ms.end())
-        stats.gpu_ms.emplace_back(name, ms);
+        stats.gpu_ms.emplace_back(name, timing.second);
       else
-        it->second += ms;
+        it->second += timing.second;
     }
   }
 
