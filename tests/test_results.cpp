@@ -290,7 +290,9 @@ TEST_CASE("run files: an output is replaced whole, only when a run finishes", "[
   for (const auto& e : fs::directory_iterator(dir.path())) beside.push_back(e.path().filename());
   std::sort(beside.begin(), beside.end());
   CHECK(beside == std::vector<std::string>{"out"});
-
+  // Missing parents are made, as before staging.
+  results::RunOutput(dir / "new" / "nested" / "out").finish();
+  CHECK(fs::exists(dir / "new" / "nested" / "out" / "DONE"));
   // Never into someone's own files, nor into the current directory by an empty -o.
   const auto own = dir / "own";
   fs::create_directories(own);

@@ -22,6 +22,17 @@ fs::path parent_of(const fs::path& target) {
   return target.parent_path().empty() ? fs::path(".") : target.parent_path();
 }
 
+// `target`, once its parent folders exist (as mkdir -p makes them).
+fs::path with_parent(fs::path target) {
+  std::error_code ec;
+  const fs::path parent = parent_of(target);
+  if (!fs::is_directory(parent, ec)) fs::create_directories(parent, ec);
+  if (!fs::is_directory(parent, ec))
+    fail_input(target.string() + ": cannot create the parent directory " + parent.string() +
+               (ec ? ": " + ec.message() : ""));
+  return target;
+}
+
 // Everything under `dir` and `dir` itself reach the disk before the rename that publishes it.
 void sync_tree(const fs::path& dir) {
   std::error_code ec;
@@ -50,11 +61,9 @@ void sync_directory(const fs::path& dir) {
 }  // namespace
 
 StagedDirectory::StagedDirectory(fs::path target, std::string marker)
-    : target_(std::move(target)), lock_(target_) {
+    : target_(with_parent(std::move(target))), lock_(target_) {
   std::error_code ec;
   const fs::path parent = parent_of(target_);
-  if (!fs::is_directory(parent, ec))
-    fail_input(target_.string() + ": the parent directory " + parent.string() + " does not exist");
   if (fs::exists(target_, ec)) {
     if (!fs::is_directory(target_, ec))
       fail_input(target_.string() + ": exists and is not a directory; choose a new -o");

@@ -13,9 +13,9 @@ namespace copvk::io {
 class StagedDirectory {
  public:
   // `target` may be missing or an empty directory; with a `marker` file name, also a directory
-  // holding that file (an earlier output of the same kind), which commit() replaces. Throws
-  // copvk::Error (InvalidInput) for anything else, when the parent does not exist, or when
-  // another process is writing the target.
+  // holding that file (an earlier output of the same kind), which commit() replaces. Missing
+  // parent folders are made. Throws copvk::Error (InvalidInput) for anything else, when the
+  // parent cannot be made, or when another process is writing the target.
   explicit StagedDirectory(std::filesystem::path target, std::string marker = {});
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
