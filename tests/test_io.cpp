@@ -727,7 +727,7 @@ TEST_CASE("Images: errors name the file", "[io]") {
   }
 }
 
-TEST_CASE("Images: JPEG, PNG, TIFF and OpenEXR by their first bytes; nothing else is decoded",
+TEST_CASE("Images: JPEG, PNG, TIFF and OpenEXR told by their first bytes, nothing else decoded",
           "[io][hostile]") {
   TempDir dir;
   // Written by OpenImageIO itself, as a user's tool would.
