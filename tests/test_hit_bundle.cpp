@@ -444,3 +444,23 @@ TEST_CASE("hit bundle: paths that lead outside the bundle are refused unless all
     CHECK_THAT(message, Contains("frames[2].object_mask") && !Contains("does not exist"));
   }
 }
+
+TEST_CASE("hit bundle: a long load can be stopped between files", "[hit]") {
+  TempDir dir;
+  HitFixture fixture(dir.path());
+  struct Stop {};
+  int polls = 0;
+  hit::LoadOptions options;
+  options.poll = [&] {
+    if (++polls == 5) throw Stop{};
+  };
+  CHECK_THROWS_AS(hit::load_bundle(dir.path(), options), Stop);
+  CHECK(polls == 5);
+  // Unstopped, it polls before every frame and every file it names.
+  polls = -1000;
+  const hit::Bundle bundle = hit::load_bundle(dir.path(), options);
+  CHECK(polls + 1000 >= int(bundle.frames.size() + bundle.files.size()));
+  int digest_polls = 0;
+  hit::bundle_sha256(bundle, [&] { ++digest_polls; });
+  CHECK(digest_polls == int(bundle.files.size()));
+}

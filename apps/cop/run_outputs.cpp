@@ -87,7 +87,7 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
 
 void write_overlays(const Context& context, const hit::Bundle& b,
                     const std::vector<results::FramePose>& poses,
-                    const std::filesystem::path& directory) {
+                    const std::filesystem::path& directory, const std::function<void()>& poll) {
   const io::TriangleMesh object_mesh = hit::object_mesh_metres(b);
   const std::vector<float>& object = object_mesh.vertices;
   const std::vector<std::uint32_t>& object_faces = object_mesh.faces;
@@ -96,6 +96,7 @@ void write_overlays(const Context& context, const hit::Bundle& b,
   std::map<std::string, std::vector<std::uint32_t>> hand_faces;
   for (const auto& [side, hand] : b.hands) hand_faces[side] = flat_faces(hand.topology);
   for (const results::FramePose& p : poses) {
+    if (poll) poll();
     const std::size_t i = index.at(p.frame);
     const hit::Frame& fr = b.frames[i];
     const int w = fr.camera.width, h = fr.camera.height;

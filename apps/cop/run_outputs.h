@@ -2,6 +2,7 @@
 // What `copvk run` writes from a COP result (docs/format.md, "Outputs of a run"): the poses,
 // the segment reports, overlays and the glTF scene.
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "cop/cop_run.h"
@@ -23,7 +24,7 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& bundle,
 // and the frame's hands drawn by the depth rasterizer, so each hides what it is in front of.
 void write_overlays(const Context& context, const hit::Bundle& bundle,
                     const std::vector<results::FramePose>& poses,
-                    const std::filesystem::path& directory);
+                    const std::filesystem::path& directory, const std::function<void()>& poll = {});
 
 // scene.glb: the object moved by its world poses and the hands of the hand segments, at 30
 // frames per second of source frame numbers.

@@ -9,6 +9,7 @@
 #include "eval/metric_summary.h"
 #include "eval/run_metrics.h"
 #include "hit/bundle.h"
+#include "interrupt.h"
 #include "io/atomic_file.h"
 #include "results/read_poses.h"
 
@@ -57,8 +58,9 @@ void add_eval_command(CLI::App& app) {
     for (std::size_t i = 0; i < pairs->size(); i += 2) {
       const hit::Bundle bundle = hit::load_bundle((*pairs)[i + 1], *load);
       std::vector<std::string> warnings;
-      const auto poses = results::read_poses_json(poses_file((*pairs)[i]), bundle,
-                                                  hit::bundle_sha256(bundle), warnings);
+      const auto poses =
+          results::read_poses_json(poses_file((*pairs)[i]), bundle,
+                                   hit::bundle_sha256(bundle, stop_if_interrupted), warnings);
       for (const std::string& w : bundle.warnings) std::cerr << "copvk: warning: " << w << "\n";
       for (const std::string& w : warnings) std::cerr << "copvk: warning: " << w << "\n";
       runs.push_back(eval::evaluate_run(context, bundle, poses));

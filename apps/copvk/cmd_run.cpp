@@ -53,6 +53,8 @@ void add_run_command(CLI::App& app) {
     results::Progress progress(results::parse_progress_mode(a->progress));
     const hit::Bundle bundle = hit::load_bundle(a->bundle, a->load);
     for (const std::string& w : bundle.warnings) std::cerr << "copvk: warning: " << w << "\n";
+    // Of the files as read now, not as they may be after a long optimisation.
+    const std::string bundle_sha256 = hit::bundle_sha256(bundle, stop_if_interrupted);
     // '' asks for the SO(3) spread; the shipped file may be missing from an installed copvk.
     std::optional<cop::GraspPriors> priors;
     if (!a->priors.empty() && (a->priors != COPVK_DEFAULT_PRIORS || fs::exists(a->priors)))
@@ -72,10 +74,9 @@ void add_run_command(CLI::App& app) {
     });
     const double solve_s = seconds_since(start);
     const auto poses = results::complete_poses(bundle, cop::pose_samples(result));
-    results::write_poses_json(out / "poses.json", poses, {bundle.name, hit::bundle_sha256(bundle)});
+    results::write_poses_json(out / "poses.json", poses, {bundle.name, bundle_sha256});
     results::write_segments_json(out / "segments.json", cop::segment_reports(bundle, result));
-    cop::write_overlays(context, bundle, poses, out / "overlays");
-    stop_if_interrupted();
+    cop::write_overlays(context, bundle, poses, out / "overlays", stop_if_interrupted);
     cop::write_scene(bundle, poses, out / "scene.glb");
 
     results::RunInfo info;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -110,6 +111,9 @@ struct LoadOptions {
   // Every file a bundle names must resolve, after symlinks, inside the bundle's folder unless
   // this is set (docs/format.md, "Untrusted input").
   bool allow_outside_paths = false;
+  // Called before each frame and each file is read; it may throw to stop a long load (the
+  // command line's Ctrl-C and SIGTERM), and the exception passes through load_bundle.
+  std::function<void()> poll;
 };
 
 // Reads DIR/hit.json (or the given .json file) and everything it names, checking all of it.
@@ -119,7 +123,8 @@ Bundle load_bundle(const std::filesystem::path& path, const LoadOptions& options
 
 // SHA-256 over hit.json and every file it names, each with its name relative to the bundle:
 // what a run's poses.json records, so that `eval` knows the poses were made from this bundle.
-// Reads the files again; throws copvk::Error (InvalidInput) naming one that cannot be read.
-std::string bundle_sha256(const Bundle& bundle);
+// Reads the files again, calling `poll` before each; throws copvk::Error (InvalidInput) naming one
+// that cannot be read.
+std::string bundle_sha256(const Bundle& bundle, const std::function<void()>& poll = {});
 
 }  // namespace copvk::hit

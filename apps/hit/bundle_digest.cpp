@@ -32,12 +32,14 @@ void add_file(io::Sha256& digest, const fs::path& file, const fs::path& director
 
 }  // namespace
 
-std::string bundle_sha256(const Bundle& bundle) {
+std::string bundle_sha256(const Bundle& bundle, const std::function<void()>& poll) {
   io::Sha256 digest;
   add_file(digest, bundle.json_file, bundle.directory);
   std::set<fs::path> seen;
-  for (const fs::path& file : bundle.files)
+  for (const fs::path& file : bundle.files) {
+    if (poll) poll();
     if (seen.insert(file).second) add_file(digest, file, bundle.directory);
+  }
   return digest.hex();
 }
 

@@ -89,6 +89,7 @@ class Loader {
   }
 
   std::optional<fs::path> existing(const std::string& name, const std::string& at) {
+    if (options_.poll) options_.poll();
     if (name.empty()) {
       f.problem(at, "expected a file name, got an empty string");
       return std::nullopt;
@@ -301,6 +302,7 @@ class Loader {
     }
     std::optional<std::int64_t> previous;
     for (std::size_t i = 0; i < frames->size(); ++i) {
+      if (options_.poll) options_.poll();
       const std::string at = index_path("frames", i);
       const json& e = (*frames)[i];
       Frame fr;
