@@ -200,6 +200,38 @@ TEST_CASE(".npz: stored, deflated and zip64 members as NumPy writes them", "[io]
   CHECK_THAT(error_message([&] { io::read_npz(dir / "cut.npz"); }), Contains("cut.npz"));
 }
 
+TEST_CASE(".npz: zip64 offsets near 2^64 and short zip64 blocks never read outside the file",
+          "[io][hostile]") {
+  // Found by fuzz_npy: a local-header offset of 2^64 - 2 wrapped the bounds check.
+  const auto archive = [](std::uint64_t local, int extra_len) {
+    std::string out;
+    const auto put = [&](std::uint64_t v, int n) {
+      for (int i = 0; i < n; ++i) out += static_cast<char>((v >> (8 * i)) & 0xff);
+    };
+    put(0x04034b50, 4), put(20, 2), put(0, 2), put(0, 2), put(0, 4), put(0, 4), put(1, 4);
+    put(1, 4), put(5, 2), put(0, 2);
+    out += "v.npyx";
+    const std::size_t directory = out.size();
+    put(0x02014b50, 4), put(20, 2), put(20, 2), put(0, 2), put(0, 2), put(0, 4), put(0, 4);
+    put(1, 4), put(1, 4), put(5, 2), put(extra_len, 2), put(0, 2), put(0, 2), put(0, 2), put(0, 4);
+    put(0xffffffff, 4);
+    out += "v.npy";
+    put(1, 2), put(extra_len - 4, 2);
+    if (extra_len >= 12) put(local, 8);
+    const std::size_t size = out.size() - directory;
+    put(0x06054b50, 4), put(0, 2), put(0, 2), put(1, 2), put(1, 2), put(size, 4), put(directory, 4);
+    put(0, 2);
+    return out;
+  };
+  TempDir dir;
+  dir.write("wrap.npz", archive(std::uint64_t(-2), 12));
+  CHECK_THAT(error_message([&] { io::read_npz(dir / "wrap.npz"); }),
+             Contains("wrap.npz") && Contains("truncated"));
+  dir.write("short.npz", archive(0, 4));
+  CHECK_THAT(error_message([&] { io::read_npz(dir / "short.npz"); }),
+             Contains("short.npz") && Contains("zip64 block lacks a field"));
+}
+
 TEST_CASE(".npz: a member that claims to inflate beyond the limits is refused before allocating",
           "[io][hostile]") {
   TempDir dir;

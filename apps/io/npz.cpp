@@ -26,14 +26,17 @@ class Bytes {
  public:
   Bytes(const std::string& data, const fs::path& path) : data_(data), path_(path) {}
   std::uint64_t u(std::size_t at, int size) const {
-    if (at + size > data_.size()) fail_file(path_, "the .npz (zip) file is truncated");
+    // Written so that no sum can wrap: a zip64 offset near 2^64 fails here.
+    if (at > data_.size() || std::size_t(size) > data_.size() - at)
+      fail_file(path_, "the .npz (zip) file is truncated");
     std::uint64_t v = 0;
     for (int i = size - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(data_[at + i]);
     return v;
   }
   std::size_t size() const { return data_.size(); }
   std::string_view view(std::size_t at, std::size_t n) const {
-    if (at + n > data_.size() || at + n < at) fail_file(path_, "the .npz (zip) file is truncated");
+    if (at > data_.size() || n > data_.size() - at)
+      fail_file(path_, "the .npz (zip) file is truncated");
     return std::string_view(data_).substr(at, n);
   }
 
@@ -91,9 +94,16 @@ std::map<std::string, NpyArray> read_npz(const fs::path& path) {
       const std::size_t id = b.u(x, 2), len = b.u(x + 2, 2);
       if (id == 1) {
         std::size_t f = x + 4;
-        if (size == 0xffffffff) size = b.u(f, 8), f += 8;
-        if (packed == 0xffffffff) packed = b.u(f, 8), f += 8;
-        if (local == 0xffffffff) local = b.u(f, 8);
+        const auto field = [&](std::uint64_t& value) {
+          if (value != 0xffffffff) return;
+          if (f + 8 > x + 4 + len)
+            fail_file(path, "member " + name + ": its zip64 block lacks a field it needs");
+          value = b.u(f, 8);
+          f += 8;
+        };
+        field(size);
+        field(packed);
+        field(local);
       }
       x += 4 + len;
     }
