@@ -290,6 +290,17 @@ TEST_CASE("run files: an output is replaced whole, only when a run finishes", "[
   for (const auto& e : fs::directory_iterator(dir.path())) beside.push_back(e.path().filename());
   std::sort(beside.begin(), beside.end());
   CHECK(beside == std::vector<std::string>{"out"});
+  // A trailing separator names the same folder, not something inside it.
+  {
+    results::RunOutput slash(dir.path().string() + "/out/");
+    put(slash.dir() / "poses.json", "third");
+    CHECK(slash.dir().parent_path() == dir.path());
+    slash.finish();
+  }
+  CHECK(test::read_file(out / "poses.json") == "third");
+  for (const char* name : {".", "..", "./"})
+    CHECK_THAT(test::error_message([&] { results::RunOutput{name}; }),
+               Contains("expected an output folder's name"));
   // Missing parents are made, as before staging.
   results::RunOutput(dir / "new" / "nested" / "out").finish();
   CHECK(fs::exists(dir / "new" / "nested" / "out" / "DONE"));

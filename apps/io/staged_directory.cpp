@@ -22,8 +22,13 @@ fs::path parent_of(const fs::path& target) {
   return target.parent_path().empty() ? fs::path(".") : target.parent_path();
 }
 
-// `target`, once its parent folders exist (as mkdir -p makes them).
-fs::path with_parent(fs::path target) {
+// `target` without a trailing separator or "." and ".." steps ("out/" is the folder out, not
+// something inside it), once its parent folders exist (as mkdir -p makes them).
+fs::path with_parent(const fs::path& given) {
+  fs::path target = given.lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
+  if (target.empty() || target.filename() == "." || target.filename() == "..")
+    fail_input(given.string() + ": expected an output folder's name (not . or ..)");
   std::error_code ec;
   const fs::path parent = parent_of(target);
   if (!fs::is_directory(parent, ec)) fs::create_directories(parent, ec);
@@ -61,7 +66,7 @@ void sync_directory(const fs::path& dir) {
 }  // namespace
 
 StagedDirectory::StagedDirectory(fs::path target, std::string marker)
-    : target_(with_parent(std::move(target))), lock_(target_) {
+    : target_(with_parent(target)), lock_(target_) {
   std::error_code ec;
   const fs::path parent = parent_of(target_);
   if (fs::exists(target_, ec)) {
