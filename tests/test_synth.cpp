@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "io/npy.h"
 #include "io/triangle_mesh.h"
+#include "io/umetrack_io.h"
 #include "shared_data.h"
 #include "support/files.h"
 #include "support/ground_truth.h"
@@ -330,6 +331,39 @@ TEST_CASE("synth: timelines sampled from the published files", "[data][synth][no
   REQUIRE(b.frames.size() >= 60);
 }
 
+// Each fingertip region's distance to the object in the first frame of a one-grasp bundle
+// (that frame holds the grasp as planned; later ones move the fingers a little).
+std::vector<double> first_frame_fingertip_gaps(const copvk::hit::Bundle& b) {
+  REQUIRE(b.segments.size() == 1);
+  const copvk::io::TriangleMesh mesh = copvk::io::load_mesh(b.object.mesh);
+  std::vector<double> vertices(mesh.vertices.begin(), mesh.vertices.end());
+  for (double& x : vertices) x *= b.object.metres_per_unit;
+  const copvk::MeshDistance surface(vertices, mesh.faces);
+  const std::string& side = *b.segments[0].hand;
+  const auto& hand = b.ground_truth->hands.at(side);
+  const auto& topology = b.hands.at(side).topology;
+  const Eigen::Isometry3d object_from_camera = copvk::test::truth_in_camera(b, 0).inverse();
+  std::vector<double> gaps;
+  for (std::uint32_t r = 0; r < topology.fingertip_regions; ++r) {
+    double gap = 1;
+    for (std::uint32_t v : topology.contact_regions[r]) {
+      const float* p = &hand.vertices[3 * v];
+      gap = std::min(
+          gap, surface.unsigned_distance(object_from_camera * Eigen::Vector3d(p[0], p[1], p[2])));
+    }
+    gaps.push_back(gap);
+  }
+  return gaps;
+}
+
+copvk::synth::SynthOptions cup_grasp(const fs::path& out, std::uint64_t seed) {
+  auto o = options(out, 30, copvk::synth::NoiseLevel::Low, seed);
+  o.object_mesh = "../shared/data/objects/epic/cup.obj";
+  o.category = "cup";
+  o.timeline = "stable:30";
+  return o;
+}
+
 TEST_CASE("synth: every fingertip of the EPIC cup's generated grasps touches it",
           "[data][synth][not-sanitized]") {
   if (!shared_data_available()) return;
@@ -338,31 +372,40 @@ TEST_CASE("synth: every fingertip of the EPIC cup's generated grasps touches it"
   for (std::uint64_t seed : {2031, 2032, 1012}) {
     INFO("seed " << seed);
     copvk::test::TempDir tmp;
-    auto o = options(tmp / "hit", 30, copvk::synth::NoiseLevel::Low, seed);
-    o.object_mesh = "../shared/data/objects/epic/cup.obj";
-    o.category = "cup";
-    o.timeline = "stable:30";
-    generate(o);
-    const copvk::hit::Bundle b = copvk::hit::load_bundle(tmp / "hit");
-    REQUIRE(b.segments.size() == 1);
-    const copvk::io::TriangleMesh cup = copvk::io::load_mesh(b.object.mesh);
-    std::vector<double> vertices(cup.vertices.begin(), cup.vertices.end());
-    for (double& x : vertices) x *= b.object.metres_per_unit;
-    const copvk::MeshDistance surface(vertices, cup.faces);
-    // The first frame holds the grasp as planned (later ones move the fingers a little).
-    const std::string& side = *b.segments[0].hand;
-    const auto& hand = b.ground_truth->hands.at(side);
-    const auto& topology = b.hands.at(side).topology;
-    const Eigen::Isometry3d object_from_camera = copvk::test::truth_in_camera(b, 0).inverse();
-    for (std::uint32_t r = 0; r < topology.fingertip_regions; ++r) {
-      double gap = 1;
-      for (std::uint32_t v : topology.contact_regions[r]) {
-        const float* p = &hand.vertices[3 * v];
-        gap = std::min(
-            gap, surface.unsigned_distance(object_from_camera * Eigen::Vector3d(p[0], p[1], p[2])));
-      }
+    generate(cup_grasp(tmp / "hit", seed));
+    const auto gaps = first_frame_fingertip_gaps(copvk::hit::load_bundle(tmp / "hit"));
+    for (std::size_t r = 0; r < gaps.size(); ++r) {
       INFO("fingertip region " << r);
-      CHECK(gap < 0.003);
+      CHECK(gaps[r] < 0.003);
+    }
+  }
+}
+
+TEST_CASE("synth: UmeTrack's hand grasps too, and leaves fingers off the object when asked",
+          "[data][synth][not-sanitized]") {
+  if (!shared_data_available()) return;
+  const copvk::UmeTrackModel umetrack =
+      copvk::io::load_umetrack_model(kSharedData / "hands/umetrack/generic_hand_model.json");
+  // At some sites the object settles against the open fingers and no finger can be left off
+  // (seeds 2032 and 2033: 0.4-1.5 mm); these two grasps leave them 18-27 mm off.
+  for (std::uint64_t seed : {2031, 2034}) {
+    for (const double off : {0.0, 1.0}) {
+      INFO("seed " << seed << ", fingers off " << off);
+      copvk::test::TempDir tmp;
+      auto o = cup_grasp(tmp / "hit", seed);
+      o.umetrack_hand = umetrack;
+      o.fingers_off = off;
+      generate(o);
+      const copvk::hit::Bundle b = copvk::hit::load_bundle(tmp / "hit");
+      CHECK(b.hands.at(*b.segments[0].hand).vertex_count == umetrack.vertex_count());
+      const auto gaps = first_frame_fingertip_gaps(b);
+      for (std::size_t r = 0; r < gaps.size(); ++r) {
+        INFO("fingertip region " << r << ": " << gaps[r] * 1e3 << " mm off");
+        if (off > 0 && r >= 2)
+          CHECK(gaps[r] > 0.01);
+        else
+          CHECK(gaps[r] < 0.003);
+      }
     }
   }
 }

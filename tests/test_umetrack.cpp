@@ -85,6 +85,9 @@ TEST_CASE("UmeTrack: the real HOT3D hands sit at their wrists, rigid under zero 
       io::load_umetrack_model(kSharedData / "hands/umetrack/generic_hand_model.json");
   CHECK(generic.vertex_count() == 788);
   CHECK(generic.mesh_triangles.size() == 1544 * 3);
+  REQUIRE(generic.joint_limits.size() == generic.joint_rotation_axes.size());
+  for (const auto& [lower, upper] : generic.joint_limits) CHECK(lower <= upper);
+  CHECK(generic.joint_limits[6][1] == Approx(1.8824622631));  // the index finger's middle joint
   const auto dir = kSharedData / "hot3d_sample/Quest3/P0002_273c2819";
   const UmeTrackModel profile = io::load_umetrack_model(dir / "umetrack_hand_user_profile.json");
   REQUIRE(profile.vertex_count() == 788);
@@ -141,6 +144,10 @@ TEST_CASE("UmeTrack files: errors name the file and what was expected", "[io]") 
   dir.write("m.json", R"({"hand_model": {"joint_rotation_axes": [[1, 0, 0]]}})");
   CHECK_THAT(test::error_message([&] { io::load_umetrack_model(dir / "m.json"); }),
              Contains("m.json") && Contains("'joint_rest_positions' is missing"));
+  dir.write("l.json", R"({"joint_rotation_axes": [[1, 0, 0]], "joint_rest_positions": [[0, 0, 0]],
+                          "joint_limits": [[1, 0]]})");
+  CHECK_THAT(test::error_message([&] { io::load_umetrack_model(dir / "l.json"); }),
+             Contains("l.json") && Contains("lower bound exceeds its upper bound"));
   dir.write("t.jsonl", "{\"timestamp_ns\": 1, \"hand_poses\": {\"2\": {}}}\n");
   CHECK_THAT(test::error_message([&] { io::load_umetrack_trajectory(dir / "t.jsonl"); }),
              Contains("t.jsonl:1:") && Contains("hand '2'"));

@@ -17,6 +17,7 @@
 #include "hitbench/bench_set.h"
 #include "interrupt.h"
 #include "io/atomic_file.h"
+#include "io/umetrack_io.h"
 #include "results/poses_file.h"
 #include "results/run_files.h"
 #include "solver_options.h"
@@ -32,7 +33,7 @@ const char* kSharedTimelines = "../shared/data/timelines/epic_hit.json";
 struct HitbenchArgs {
   std::string out = "hitbench", methods = "cop,cop-noprop,dynamic,rigid,homan", noise = "low",
               objects = "default", timelines = "default", priors = "default", device,
-              object_frame = "as-given", world_up = "z";
+              object_frame = "as-given", world_up = "z", hand_model;
   hitbench::BenchSetOptions set;
   SolverOptions solver;
 };
@@ -91,6 +92,12 @@ void add_hitbench_command(CLI::App& app) {
   cmd->add_option("--world-up", a->world_up,
                   "z, or random: every world turned at random, world.up saying where up went")
       ->check(CLI::IsMember({"z", "random"}));
+  cmd->add_option("--hand-model", a->hand_model,
+                  "A UmeTrack hand model to generate the timelines with instead of copvk's hand");
+  cmd->add_option("--fingers-off", a->set.fingers_off,
+                  "Chance that each of the middle, ring and pinky fingers stays off the object "
+                  "in a grasp (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--priors", a->priors,
                   "Stable-grasp priors (default: the shipped ones with CAD templates, the SO(3) "
                   "spread with generated objects)");
@@ -105,6 +112,7 @@ void add_hitbench_command(CLI::App& app) {
     set.timelines = data_path("--timelines", a->timelines, kSharedTimelines);
     set.random_object_frame = a->object_frame == "random";
     set.random_world_up = a->world_up == "random";
+    if (!a->hand_model.empty()) set.umetrack_hand = io::load_umetrack_model(a->hand_model);
     std::optional<cop::GraspPriors> priors;
     const std::string priors_file =
         a->priors == "default" ? (set.objects ? COPVK_DEFAULT_PRIORS : "") : a->priors;
@@ -191,6 +199,8 @@ void add_hitbench_command(CLI::App& app) {
                      {"timelines", set.timelines ? set.timelines->string() : ""},
                      {"object_frame", a->object_frame},
                      {"world_up", a->world_up},
+                     {"hand_model", a->hand_model.empty() ? "copvk" : a->hand_model},
+                     {"fingers_off", set.fingers_off},
                      {"priors", priors_file},
                      {"device", context.device_info().name}});
     const std::string markdown = hitbench::bench_markdown(hits, results, line.str());

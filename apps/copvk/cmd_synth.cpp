@@ -4,6 +4,7 @@
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
 #include "interrupt.h"
+#include "io/umetrack_io.h"
 #include "synth/generator.h"
 #include "synth/objects.h"
 
@@ -17,7 +18,8 @@ void add_synth_command(CLI::App& app) {
   struct Args {
     synth::SynthOptions options;
     std::string output, object, timeline, timeline_from,
-        noise = "default", hand, device, object_frame = "as-given", world_up = "z", mesh_up = "z";
+        noise = "default", hand, hand_model, device, object_frame = "as-given", world_up = "z",
+        mesh_up = "z";
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("-o,--output", a->output, "Bundle directory to create (new or empty)")
@@ -41,6 +43,13 @@ void add_synth_command(CLI::App& app) {
   cmd->add_option("--scale", a->options.image_scale,
                   "Render at this fraction of the camera's resolution (quick experiments)");
   cmd->add_option("--hand", a->hand, "left or right: the hand of grasps the timeline leaves open");
+  cmd->add_option("--hand-model", a->hand_model,
+                  "A UmeTrack hand model (generic_hand_model.json, or a HOT3D "
+                  "umetrack_hand_user_profile.json) to generate with instead of copvk's hand");
+  cmd->add_option("--fingers-off", a->options.fingers_off,
+                  "Chance that each of the middle, ring and pinky fingers stays off the object "
+                  "in a grasp (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--mesh-up", a->mesh_up, "x, y or z: the axis of --object that points up");
   cmd->add_option("--object-frame", a->object_frame,
                   "as-given, or random: the mesh written in a random frame, the truth with it");
@@ -59,6 +68,7 @@ void add_synth_command(CLI::App& app) {
         fail_input("--hand \"" + a->hand + "\": expected left or right");
       o.hand = a->hand == "left" ? HandSide::Left : HandSide::Right;
     }
+    if (!a->hand_model.empty()) o.umetrack_hand = io::load_umetrack_model(a->hand_model);
     if (a->object_frame != "as-given" && a->object_frame != "random")
       fail_input("--object-frame \"" + a->object_frame + "\": expected as-given or random");
     if (a->mesh_up != "x" && a->mesh_up != "y" && a->mesh_up != "z")

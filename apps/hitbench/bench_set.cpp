@@ -30,6 +30,8 @@ std::vector<BenchHit> generate_bench_set(
     s.timeline_from = o.timelines;
     s.random_object_frame = o.random_object_frame;
     s.random_world_up = o.random_world_up;
+    s.umetrack_hand = o.umetrack_hand;
+    s.fingers_off = o.fingers_off;
     if (o.objects) {
       s.object_mesh = *o.objects / (hit.category + ".obj");
       if (!std::filesystem::exists(*s.object_mesh))

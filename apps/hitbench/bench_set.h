@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "copvk/engine/context.h"
+#include "copvk/optim/umetrack_hand.h"
 #include "synth/noise.h"
 
 namespace copvk::hitbench {
@@ -29,6 +30,9 @@ struct BenchSetOptions {
   // Conditions of `copvk synth`: each mesh written in a random frame (the truth with it), the
   // world turned at random (world.up saying where up went).
   bool random_object_frame = false, random_world_up = false;
+  // UmeTrack's hand instead of copvk's; fingers left off the object (SynthOptions).
+  std::optional<UmeTrackModel> umetrack_hand;
+  double fingers_off = 0;
 };
 
 struct BenchHit {

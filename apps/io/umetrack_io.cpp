@@ -63,10 +63,19 @@ UmeTrackModel load_umetrack_model(const fs::path& path) {
   for (const auto& r : rows(path, doc, "joint_rest_positions", 3))
     m.joint_rest_positions.push_back(
         {r[0] * kMetresPerMm, r[1] * kMetresPerMm, r[2] * kMetresPerMm});
+  if (doc.contains("joint_limits"))
+    for (const auto& r : rows(path, doc, "joint_limits", 2)) {
+      if (r[0] > r[1])
+        fail_file(path, "hand model: a joint limit's lower bound exceeds its upper bound");
+      m.joint_limits.push_back({r[0], r[1]});
+    }
   if (m.joint_rotation_axes.size() < std::size_t(UmeTrackModel::kAngles) ||
       m.joint_rest_positions.size() != m.joint_rotation_axes.size())
     fail_file(path,
               "hand model: expected at least 20 joints with an axis and a rest position each");
+  if (!m.joint_limits.empty() && m.joint_limits.size() != m.joint_rotation_axes.size())
+    fail_file(path, "hand model: " + std::to_string(m.joint_limits.size()) + " joint limits for " +
+                        std::to_string(m.joint_rotation_axes.size()) + " joints");
   for (const auto& r : rows(path, doc, "mesh_vertices", 3))
     for (double x : r) m.mesh_vertices.push_back(x * kMetresPerMm);
   const std::size_t V = m.vertex_count();

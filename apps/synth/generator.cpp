@@ -236,8 +236,11 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   const auto plan = planned_timeline(o, timeline_random, &summary.sampled_from);
   const HandSide main_side =
       o.hand ? *o.hand : (side_random.uniform() < 0.5 ? HandSide::Left : HandSide::Right);
-  const std::array<HandRig, 2> rigs = {HandRig(HandSide::Left), HandRig(HandSide::Right)};
-  const Story story = make_story(instance, plan, rigs, main_side, story_random);
+  const std::array<HandRig, 2> rigs =
+      o.umetrack_hand ? std::array<HandRig, 2>{HandRig(HandSide::Left, *o.umetrack_hand),
+                                               HandRig(HandSide::Right, *o.umetrack_hand)}
+                      : std::array<HandRig, 2>{HandRig(HandSide::Left), HandRig(HandSide::Right)};
+  const Story story = make_story(instance, plan, rigs, main_side, o.fingers_off, story_random);
   const std::size_t F = story.frames.size();
 
   io::StagedDirectory out(o.output);
@@ -252,8 +255,9 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   std::array<CorrelatedNoise, 2> wrist_r = {
       CorrelatedNoise(3, noise.wrist_deg * std::numbers::pi / 180 / std::sqrt(3.0)),
       CorrelatedNoise(3, noise.wrist_deg * std::numbers::pi / 180 / std::sqrt(3.0))};
-  std::array<CorrelatedNoise, 2> fingers = {CorrelatedNoise(45, noise.finger_rad),
-                                            CorrelatedNoise(45, noise.finger_rad)};
+  std::array<CorrelatedNoise, 2> fingers = {
+      CorrelatedNoise(rigs[0].articulation_size(), noise.finger_rad),
+      CorrelatedNoise(rigs[1].articulation_size(), noise.finger_rad)};
   CorrelatedNoise camera_t(3, noise.camera_m, 0.9),
       camera_r(3, noise.camera_deg * std::numbers::pi / 180, 0.9);
   std::vector<double> gt_T_world_from_object, gt_T_world_from_camera;
@@ -290,8 +294,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
       std::vector<double> theta = truth.hands[s].theta;
       for (std::size_t i = 0; i < theta.size(); ++i) theta[i] += dtheta[i];
       const Pose estimate = perturbed(T_camera_from_hand, dt.data(), dr.data());
-      append_transformed(track.vertices,
-                         rigs[s].pose_vertices(clamp_to_limits(rigs[s].model(), theta)), estimate);
+      append_transformed(track.vertices, rigs[s].pose_vertices(rigs[s].clamp(theta)), estimate);
       track.estimates.push_back(estimate);
       const Pose T_object_from_hand = truth.T_world_from_object.inverse() * T_world_from_hand[s];
       std::vector<double> in_object;
@@ -351,7 +354,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   json hands = json::object(), gt_hands = json::object();
   for (int s = 0; s < 2; ++s) {
     const std::string side = s == 0 ? "left" : "right";
-    const std::size_t V = rigs[s].model().vertex_count();
+    const std::size_t V = rigs[s].vertex_count();
     io::write_npy(dir / (side + "_vertices.npy"), {F, V, 3}, tracks[s].vertices);
     std::vector<double> T_camera_from_hand;
     for (std::size_t t = 0; t < F; ++t) {
@@ -403,6 +406,8 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
                    {"object", o.object_mesh ? json(o.object_mesh->string()) : json("generated")},
                    {"camera", o.camera},
                    {"main_hand", side_name(main_side)},
+                   {"hand_model", rigs[0].model_name()},
+                   {"fingers_off", o.fingers_off},
                    {"noise", noise_level_name(o.noise)},
                    {"object_frame", o.random_object_frame ? "random" : "as-given"},
                    {"mesh_up", {o.mesh_up.x(), o.mesh_up.y(), o.mesh_up.z()}},

@@ -10,6 +10,7 @@
 
 #include "copvk/engine/context.h"
 #include "copvk/optim/copvk_hand.h"
+#include "copvk/optim/umetrack_hand.h"
 #include "synth/noise.h"
 
 namespace copvk::synth {
@@ -31,6 +32,11 @@ struct SynthOptions {
   std::string camera = "epic";
   double image_scale = 1;        // render at this fraction of the camera's resolution, (0, 1]
   std::optional<HandSide> hand;  // the hand of grasps a timeline does not assign
+  // UmeTrack's hand (HOT3D's) instead of copvk's own, where given.
+  std::optional<UmeTrackModel> umetrack_hand;
+  // The chance that each of the middle, ring and pinky fingers stays off the object in a grasp,
+  // held short of touching it.
+  double fingers_off = 0;
   // The mesh written in a uniformly random frame (the truth turned with it) instead of z up.
   bool random_object_frame = false;
   // The world turned by a uniformly random rotation (cameras and truth with it; world.up says

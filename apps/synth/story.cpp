@@ -28,6 +28,8 @@ constexpr std::size_t kSites = 4;      // grasp sites tried, the hand placed at 
 constexpr double kSiteSpacing = 0.02;  // apart on the object
 constexpr double kPreGrasp = 0.08;     // approach distance along the palm normal
 constexpr double kClosureStep = 0.04;  // closure search step, then bisection
+constexpr double kOffGap = 0.01;       // a fingertip left off the object: at least this far
+constexpr double kMostExtended = -1;   // closure of a finger opened past the open hand
 constexpr std::size_t kPalmRegions[3] = {5, 6, 7};
 const Vector3d kUp(0, 0, 1);
 
@@ -52,6 +54,7 @@ Eigen::Matrix3d hand_axes(HandSide side, const Vector3d& palm_out, const Vector3
 // that sit under its fingertips and palm (refitted each stable frame).
 struct Grip {
   Closure closure{};
+  std::array<bool, kFingers> off{};  // fingers held short of the object
   Pose T_hand_from_object = Pose::Identity();
   std::vector<std::size_t> regions;
   std::vector<Vector3d> object_points;
@@ -64,11 +67,13 @@ struct World {
 
 class Director {
  public:
-  Director(const io::TriangleMesh& mesh, const std::array<HandRig, 2>& rigs, Random& random)
+  Director(const io::TriangleMesh& mesh, const std::array<HandRig, 2>& rigs, double fingers_off,
+           Random& random)
       : vertices_(mesh.vertices.begin(), mesh.vertices.end()),
         distance_(vertices_, mesh.faces),
         normals_(angle_weighted_normals(mesh.vertices, mesh.faces)),
         rigs_(rigs),
+        fingers_off_(fingers_off),
         random_(random) {
     Vector3d lo = object_vertex(0), hi = lo;
     for (std::size_t i = 0; i < vertices_.size() / 3; ++i) {
@@ -279,24 +284,40 @@ class Director {
           }
         }
     }
+    // Fingers left off the object: opened from half the closure that touches, past the open
+    // hand into extension where needed, until their tips are at least kOffGap from it.
+    if (fingers_off_ > 0)
+      for (int f = 2; f < kFingers; ++f)
+        if (random_.uniform() < fingers_off_) {
+          best_grip.off[f] = true;
+          double& c = best_grip.closure[f];
+          c *= 0.5;
+          while (c > kMostExtended && fingertip_gap(rig, best_grip, f) < kOffGap) c -= 0.05;
+        }
     anchor(rig, best_grip);
     return {best_W, best_grip};
   }
 
-  // Summed over the fingertips: each one's distance to the object at the grip's closure, at
-  // most 3 cm.
+  // Fingertip f's distance to the object at the grip's closure, at most 3 cm.
+  double fingertip_gap(const HandRig& rig, const Grip& grip, int f,
+                       const std::vector<double>* posed = nullptr) const {
+    const std::vector<double> hand =
+        posed ? std::vector<double>() : rig.pose_vertices(rig.closure_pose(grip.closure));
+    const std::vector<double>& h = posed ? *posed : hand;
+    const Pose T_object_from_hand = grip.T_hand_from_object.inverse();
+    double gap = 0.03;
+    for (std::uint32_t v : rig.contact_regions()[f]) {
+      const Vector3d p(h[3 * v], h[3 * v + 1], h[3 * v + 2]);
+      gap = std::min(gap, distance_.unsigned_distance(T_object_from_hand * p));
+    }
+    return gap;
+  }
+
+  // Summed over the fingertips: each one's distance to the object at the grip's closure.
   double fingertip_gaps(const HandRig& rig, const Grip& grip) const {
     const std::vector<double> hand = rig.pose_vertices(rig.closure_pose(grip.closure));
-    const Pose T_object_from_hand = grip.T_hand_from_object.inverse();
     double sum = 0;
-    for (int f = 0; f < kFingers; ++f) {
-      double gap = 0.03;
-      for (std::uint32_t v : rig.model().contact_regions[f]) {
-        const Vector3d p(hand[3 * v], hand[3 * v + 1], hand[3 * v + 2]);
-        gap = std::min(gap, distance_.unsigned_distance(T_object_from_hand * p));
-      }
-      sum += gap;
-    }
+    for (int f = 0; f < kFingers; ++f) sum += fingertip_gap(rig, grip, f, &hand);
     return sum;
   }
 
@@ -308,7 +329,7 @@ class Director {
     grip.object_points.clear();
     for (std::size_t r = 0; r < mesh.contact_regions.size(); ++r) {
       const bool fingertip = r < std::size_t(kFingers);
-      if (fingertip && grip.closure[r] >= 1) continue;  // never reached the object
+      if (fingertip && (grip.closure[r] >= 1 || grip.off[r])) continue;  // not on the object
       grip.regions.push_back(r);
       grip.object_points.push_back(T_object_from_hand * HandRig::region_centroid(mesh, r));
     }
@@ -541,6 +562,7 @@ class Director {
   MeshDistance distance_;
   std::vector<float> normals_;
   const std::array<HandRig, 2>& rigs_;
+  double fingers_off_;
   Random& random_;
   double z_min_ = 0, z_max_ = 0;
   Vector3d centre_;
@@ -597,10 +619,11 @@ std::vector<Pose> camera_path(const std::vector<FrameTruth>& frames, const Vecto
 }  // namespace
 
 Story make_story(const io::TriangleMesh& object, std::vector<PlannedSegment> segments,
-                 const std::array<HandRig, 2>& rigs, HandSide main_side, Random& random) {
+                 const std::array<HandRig, 2>& rigs, HandSide main_side, double fingers_off,
+                 Random& random) {
   Story story;
   Director::resolve_hands(segments, main_side);
-  Director director(object, rigs, random);
+  Director director(object, rigs, fingers_off, random);
   director.run(segments, story.frames);
   const auto cameras = camera_path(story.frames, director.to_camera(), director.centre(), random);
   for (std::size_t t = 0; t < story.frames.size(); ++t)

@@ -36,8 +36,11 @@ struct Story {
 };
 
 // `object`: the ground-truth mesh (metres, z up in its own frame). `rigs`: [left, right].
+// `fingers_off`: the chance that each of the middle, ring and pinky fingers stays off the object
+// in a grasp.
 Story make_story(const io::TriangleMesh& object, std::vector<PlannedSegment> segments,
-                 const std::array<HandRig, 2>& rigs, HandSide main_side, Random& random);
+                 const std::array<HandRig, 2>& rigs, HandSide main_side, double fingers_off,
+                 Random& random);
 
 inline int side_index(HandSide s) { return s == HandSide::Left ? 0 : 1; }
 inline const char* side_name(HandSide s) { return s == HandSide::Left ? "left" : "right"; }

@@ -18,6 +18,7 @@ struct UmeTrackModel {
   static constexpr int kAngles = 20, kFrames = 17;
   std::vector<std::array<double, 3>> joint_rotation_axes;   // >= 20, unit
   std::vector<std::array<double, 3>> joint_rest_positions;  // >= 20, metres, wrist frame
+  std::vector<std::array<double, 2>> joint_limits;          // radians, per joint; may be empty
   std::vector<double> mesh_vertices;                        // V x 3, metres, wrist frame
   std::vector<std::uint32_t> mesh_triangles;                // F x 3
   std::vector<double> dense_bone_weights;                   // V x 17
