@@ -371,6 +371,29 @@ TEST_CASE("COP weighs the physical terms of unstable segments on their own where
     CHECK(st.total == Approx(st.mask + st.stable_grasp + st.push + st.pull));
 }
 
+TEST_CASE("COP leaves fingertips far off the object unpulled in stable grasps", "[cop]") {
+  test::TempDir tmp;
+  // Middle, ring and little fingers held off the object.
+  const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3,
+                                  [](synth::SynthOptions& o) { o.fingers_off = 1; });
+  cop::CopSettings settings = few_steps();
+  REQUIRE(settings.pull_reach_stable == 0.01);  // the default
+  const auto pull = [&](const cop::CopResult& r, SegmentType type) {
+    double sum = 0;
+    for (std::size_t i = 0; i < b.segments.size(); ++i)
+      if (b.segments[i].type == type)
+        for (const SolvedStart& st : r.segments[i].starts) sum += st.pull;
+    return sum;
+  };
+  settings.pull_reach_stable = 0;  // SPEC.md's E_pull
+  const cop::CopResult all = cop::run_cop(test::context(), b, settings);
+  settings.pull_reach_stable = 0.001;
+  const cop::CopResult near = cop::run_cop(test::context(), b, settings);
+  REQUIRE(pull(all, SegmentType::Stable) > 0);
+  CHECK(pull(near, SegmentType::Stable) < 0.5 * pull(all, SegmentType::Stable));
+  CHECK(pull(near, SegmentType::Unstable) == pull(all, SegmentType::Unstable));
+}
+
 TEST_CASE("COP corrects the estimated hand in stable grasps, SPEC.md's layout one setting away",
           "[cop]") {
   test::TempDir tmp;

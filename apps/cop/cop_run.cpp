@@ -81,8 +81,10 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
                           ? *c.lambda_phys_unstable
                           : c.lambda_phys;
   g.push = g.pull = hand && g.physical_weight > 0;
-  if (type == hit::SegmentType::Unstable && c.pull_reach_unstable > 0)
-    g.pull_reach = float(c.pull_reach_unstable);
+  const double reach = type == hit::SegmentType::Unstable ? c.pull_reach_unstable
+                       : type == hit::SegmentType::Stable ? c.pull_reach_stable
+                                                          : 0;
+  if (reach > 0) g.pull_reach = float(reach);
   return s;
 }
 

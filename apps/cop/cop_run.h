@@ -61,9 +61,13 @@ struct CopSettings {
   // 1 cm (pull_reach_unstable), 0 % with SPEC.md's.
   std::optional<float> lambda_phys_unstable = 0.0f;
   // In unstable segments a fingertip farther than this off the object (metres) is not pulled
-  // onto it (GeometryTerms::pull_reach; 0: no limit, SPEC.md's E_pull). Stable grasps keep
-  // SPEC.md's E_pull.
+  // onto it (GeometryTerms::pull_reach; 0: no limit, SPEC.md's E_pull).
   double pull_reach_unstable = 0;
+  // The same in stable grasps, where fingers may be held off the object (0: SPEC.md's E_pull).
+  // 1 cm: on generated UmeTrack grasps with fingers held off, stable ADD@10 % 91.7 % against
+  // 75 % with SPEC.md's; with every finger on, copvk's hand 100 % either way, dev_hits 100 %
+  // either way (docs/benchmarks.md).
+  double pull_reach_stable = 0.01;
   Select select = Select::Iou;
   Order order = Order::Circle;
   IntoUnstable into_unstable = IntoUnstable::AtRest;

@@ -27,6 +27,7 @@ cop::CopSettings SolverOptions::parsed() const {
   if (paper_energies) {
     s.lambda_phys_unstable.reset();
     s.pull_reach_unstable = 0;
+    s.pull_reach_stable = 0;
     s.correct_hand = false;
   }
   s.select = parse_choice<cop::Select>("--select", select,
@@ -63,6 +64,7 @@ nlohmann::json SolverOptions::to_json() const {
           {"paper_energies", paper_energies},
           {"lambda_smooth", s.lambda_smooth},
           {"pull_reach_unstable", s.pull_reach_unstable},
+          {"pull_reach_stable", paper_energies ? 0.0 : s.pull_reach_stable},
           {"select", select},
           {"order", order},
           {"into_unstable", into_unstable},
@@ -105,7 +107,7 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
   cmd.add_flag("--paper-energies", o.paper_energies,
                "SPEC.md's energies everywhere: E_push and E_pull at --lambda-phys in unstable "
                "segments too, E_pull without a reach, no hand correction (overrides "
-               "--lambda-phys-unstable and --correct-hand)");
+               "--lambda-phys-unstable, the pull reaches and --correct-hand)");
   cmd.add_option("--correct-hand", o.correct_hand,
                  "Stable grasps: the object rigid in a hand whose estimated pose is corrected "
                  "per frame (on), or a pose per frame held by E_SG alone (off; SPEC.md)");
@@ -121,6 +123,10 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
   cmd.add_option("--pull-reach-unstable", s.pull_reach_unstable,
                  "In unstable segments, fingertips farther than this off the object (metres) "
                  "are not pulled onto it (0: no limit, SPEC.md's E_pull)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--pull-reach-stable", s.pull_reach_stable,
+                 "In stable grasps, fingertips farther than this off the object (metres) are "
+                 "not pulled onto it (default 0.01; 0: no limit, SPEC.md's E_pull)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-smooth", s.lambda_smooth,
                  "HOMan's weight on the object's temporal smoothness (per m^2)")
