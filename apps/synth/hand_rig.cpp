@@ -87,7 +87,8 @@ HandRig::HandRig(HandSide side, const UmeTrackModel& m) : side_(side), name_("um
   open_.assign(lower_.size(), 0.0);
   open_ = clamp(open_);
   closed_ = clamp(closed_);
-  // Into the rig's frame: the open hand's palm frame onto copvk's open hand's.
+  // Into the rig's frame: the open hand's palm frame onto copvk's open hand's, found with the
+  // hand posed in its own wrist frame first.
   std::array<double, 16> identity{};
   identity[0] = identity[5] = identity[10] = identity[15] = 1;
   vertices_ = [model, right, identity](std::span<const double> angles) {

@@ -292,22 +292,23 @@ class Director {
           best_grip.off[f] = true;
           double& c = best_grip.closure[f];
           c *= 0.5;
-          while (c > kMostExtended && fingertip_gap(rig, best_grip, f) < kOffGap) c -= 0.05;
+          while (c > kMostExtended &&
+                 fingertip_gap(rig, rig.pose_vertices(rig.closure_pose(best_grip.closure)),
+                               best_grip, f) < kOffGap)
+            c -= 0.05;
         }
     anchor(rig, best_grip);
     return {best_W, best_grip};
   }
 
-  // Fingertip f's distance to the object at the grip's closure, at most 3 cm.
-  double fingertip_gap(const HandRig& rig, const Grip& grip, int f,
-                       const std::vector<double>* posed = nullptr) const {
-    const std::vector<double> hand =
-        posed ? std::vector<double>() : rig.pose_vertices(rig.closure_pose(grip.closure));
-    const std::vector<double>& h = posed ? *posed : hand;
+  // Fingertip f's distance to the object, the hand posed as `hand` (V x 3, hand frame) holding
+  // it as `grip` does; at most 3 cm.
+  double fingertip_gap(const HandRig& rig, const std::vector<double>& hand, const Grip& grip,
+                       int f) const {
     const Pose T_object_from_hand = grip.T_hand_from_object.inverse();
     double gap = 0.03;
     for (std::uint32_t v : rig.contact_regions()[f]) {
-      const Vector3d p(h[3 * v], h[3 * v + 1], h[3 * v + 2]);
+      const Vector3d p(hand[3 * v], hand[3 * v + 1], hand[3 * v + 2]);
       gap = std::min(gap, distance_.unsigned_distance(T_object_from_hand * p));
     }
     return gap;
@@ -317,7 +318,7 @@ class Director {
   double fingertip_gaps(const HandRig& rig, const Grip& grip) const {
     const std::vector<double> hand = rig.pose_vertices(rig.closure_pose(grip.closure));
     double sum = 0;
-    for (int f = 0; f < kFingers; ++f) sum += fingertip_gap(rig, grip, f, &hand);
+    for (int f = 0; f < kFingers; ++f) sum += fingertip_gap(rig, hand, grip, f);
     return sum;
   }
 
