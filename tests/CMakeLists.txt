@@ -44,7 +44,8 @@ set(copvk_test_files
   test_mesh_symmetry.cpp
   test_mesh_simplification.cpp
   test_resting_poses.cpp
-  test_palm_frame.cpp)
+  test_palm_frame.cpp
+  test_timeline.cpp)
 add_executable(copvk_tests
   test_main.cpp
   support/test_context.cpp
@@ -60,7 +61,7 @@ target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit copvk::results copvk::synth copvk::eval copvk::hot3d copvk::cop copvk::hitbench Catch2::Catch2
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit copvk::results copvk::synth copvk::eval copvk::hot3d copvk::cop copvk::outputs copvk::hitbench Catch2::Catch2
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).

@@ -6,15 +6,16 @@
 #include <numbers>
 
 #include "cop/cop_run.h"
+#include "cop/eigen_pose.h"
 #include "cop/initialisations.h"
-#include "cop/run_outputs.h"
 #include "cop/segment_input.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/row_major.h"
 #include "eval/run_metrics.h"
-#include "hit/eigen_pose.h"
+#include "hit/timeline.h"
 #include "hitbench/bench_report.h"
 #include "io/triangle_mesh.h"
+#include "outputs/run_outputs.h"
 #include "results/poses_file.h"
 #include "support/files.h"
 #include "support/ground_truth.h"
@@ -27,8 +28,8 @@ using test::truth_in_camera;
 
 namespace {
 
-hit::Bundle timeline_of(const std::vector<SegmentType>& types) {
-  hit::Bundle b;
+cop::Timeline timeline_of(const std::vector<SegmentType>& types) {
+  cop::Timeline b;
   std::size_t at = 0;
   for (SegmentType t : types) {
     hit::Segment s;
@@ -82,7 +83,7 @@ TEST_CASE("COP visits segments in the authors' circle order", "[cop]") {
   CHECK(cop::visiting_order(timeline_of({S, U, G}), cop::Method::Cop, cop::Order::Circle) ==
         V{0, 1, 2, 1, 0});
   // The longest static segment first (the second here), back to the first, forward, back.
-  hit::Bundle b = timeline_of({S, U, S, U, G});
+  cop::Timeline b = timeline_of({S, U, S, U, G});
   b.segments[2].last_index += 5;
   CHECK(cop::visiting_order(b, cop::Method::Cop, cop::Order::Circle) ==
         V{2, 1, 0, 1, 2, 3, 4, 3, 2});
@@ -106,10 +107,10 @@ TEST_CASE("COP samples a segment's valid frames linearly", "[cop]") {
 
 TEST_CASE("COP's static translation: where the mask rays meet, else along them", "[cop]") {
   const Eigen::Vector3d point(0.1, -0.2, 0.3);
-  hit::Bundle b;
+  cop::Timeline b;
   cop::SegmentInput in;
   for (int i = 0; i < 4; ++i) {
-    hit::Frame f;
+    cop::Frame f;
     f.camera = {640, 480, 500, 500, 320, 240};
     // Cameras 0.6 m from the point, looking at it from different sides.
     const Eigen::Vector3d centre =
@@ -121,7 +122,7 @@ TEST_CASE("COP's static translation: where the mask rays meet, else along them",
     Eigen::Isometry3d W = Eigen::Isometry3d::Identity();
     W.linear() = R;
     W.translation() = centre;
-    f.T_world_from_camera = hit::matrix4(W);
+    f.T_world_from_camera = cop::matrix4(W);
     b.frames.push_back(f);
     const Eigen::Vector3d c = W.inverse() * (point + Eigen::Vector3d(0.002 * i, 0, 0));
     in.frames.push_back(std::size_t(i));
@@ -131,13 +132,13 @@ TEST_CASE("COP's static translation: where the mask rays meet, else along them",
 
   // One camera moved sideways by a millimetre: parallel rays, the fallback.
   for (std::size_t i = 1; i < 4; ++i) {
-    Eigen::Isometry3d W = hit::isometry(*b.frames[0].T_world_from_camera);
+    Eigen::Isometry3d W = cop::isometry(*b.frames[0].T_world_from_camera);
     W.translation().x() += 0.001 * double(i);
-    b.frames[i].T_world_from_camera = hit::matrix4(W);
+    b.frames[i].T_world_from_camera = cop::matrix4(W);
     in.mask_centroids[i] = in.mask_centroids[0];
   }
   const Eigen::Vector3d fallback = cop::triangulate_mask_rays(b, in);
-  const Eigen::Isometry3d W0 = hit::isometry(*b.frames[0].T_world_from_camera);
+  const Eigen::Isometry3d W0 = cop::isometry(*b.frames[0].T_world_from_camera);
   CHECK(((W0.inverse() * fallback).z()) == Approx(0.5).epsilon(0.01));
 
   // With the object's mean silhouette area, the depth at which it covers the largest mask's
@@ -150,22 +151,23 @@ TEST_CASE("COP's static translation: where the mask rays meet, else along them",
 TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:8,unstable:16,stable:10", 3);
+  const cop::Timeline t = hit::timeline(b);
   REQUIRE(b.segments.size() == 3);  // static, the pick-up, the grasp
   REQUIRE(b.segments[1].type == SegmentType::Unstable);
-  const auto from_in = cop::segment_input(b, b.segments[0], 6, 64);
-  const auto to_in = cop::segment_input(b, b.segments[1], 30, 64);
+  const auto from_in = cop::segment_input(t, b.segments[0], 6, 64);
+  const auto to_in = cop::segment_input(t, b.segments[1], 30, 64);
   // The true poses in the static segment's frame (world), as if solved perfectly.
   std::vector<Eigen::Isometry3d> poses;
   for (std::size_t t = 0; t < from_in.frames.size(); ++t)
     poses.push_back(from_in.camera_from_frame[t].inverse() * truth_in_camera(b, from_in.frames[t]));
-  const SegmentStart s = cop::propagated_start(b, 0, from_in, poses, 1.3, 1, to_in);
+  const SegmentStart s = cop::propagated_start(t, 0, from_in, poses, 1.3, 1, to_in);
   CHECK(s.scale == 1.3);
   CHECK(s.source == "propagated from segment 0 (static), at rest");
   // The pick-up's first sampled frame, while the object still rests where the static segment
   // left it: the propagated pose is the true T_hand_from_object there.
   const std::size_t f = from_in.frames.back(), g = to_in.frames.front();
   const auto world_from_object = [&](std::size_t i) {
-    return hit::isometry(*b.ground_truth->T_world_from_object[i]);
+    return cop::isometry(*b.ground_truth->T_world_from_object[i]);
   };
   REQUIRE(world_from_object(f).isApprox(world_from_object(g), 1e-9));
   const Eigen::Isometry3d expected = to_in.camera_from_frame[0].inverse() * truth_in_camera(b, g);
@@ -176,7 +178,7 @@ TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
   std::size_t resting = 0, hand_moved = 0;
   for (std::size_t t = 0; t < to_in.frames.size(); ++t) {
     const std::size_t h = to_in.frames[t];
-    const Eigen::Isometry3d in_world = hit::isometry(*b.frames[h].T_world_from_camera) *
+    const Eigen::Isometry3d in_world = cop::isometry(*b.frames[h].T_world_from_camera) *
                                        to_in.camera_from_frame[t] * s.per_frame[t];
     CHECK(in_world.isApprox(world_from_object(f), 1e-6));
     if (!world_from_object(h).isApprox(world_from_object(f), 1e-9)) continue;
@@ -192,18 +194,18 @@ TEST_CASE("COP propagates a pose between segment frames exactly", "[cop]") {
   CHECK(resting >= 2);
   CHECK(hand_moved >= 1);
   // The released code's way: every frame from the transition frame's T_hand_from_object.
-  const SegmentStart with_hand = cop::propagated_start(b, 0, from_in, poses, 1.3, 1, to_in, false);
+  const SegmentStart with_hand = cop::propagated_start(t, 0, from_in, poses, 1.3, 1, to_in, false);
   CHECK(with_hand.source == "propagated from segment 0 (static)");
   CHECK(with_hand.per_frame.empty());
   CHECK(with_hand.T_frame_from_object.isApprox(s.T_frame_from_object, 1e-12));
 
   // From the grasp back into the pick-up the object moves with the hand: one pose for all.
-  const auto grasp_in = cop::segment_input(b, b.segments[2], 6, 64);
+  const auto grasp_in = cop::segment_input(t, b.segments[2], 6, 64);
   std::vector<Eigen::Isometry3d> grasp_poses;
   for (std::size_t t = 0; t < grasp_in.frames.size(); ++t)
     grasp_poses.push_back(grasp_in.camera_from_frame[t].inverse() *
                           truth_in_camera(b, grasp_in.frames[t]));
-  const SegmentStart back = cop::propagated_start(b, 2, grasp_in, grasp_poses, 1, 1, to_in);
+  const SegmentStart back = cop::propagated_start(t, 2, grasp_in, grasp_poses, 1, 1, to_in);
   CHECK(back.source == "propagated from segment 2 (stable)");
   CHECK(back.per_frame.empty());
   const std::size_t last = to_in.frames.size() - 1;
@@ -293,25 +295,26 @@ TEST_CASE("COP prefers the smaller hand correction between near-equal fits", "[c
 TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:12", 5);
+  const cop::Timeline t = hit::timeline(b);
   cop::CopSettings settings = resting_object_settings();
   settings.coarse_render_size = 0;  // every step at the full render size
   std::size_t steps = 0;
   const cop::CopResult r =
-      cop::run_cop(test::context(), b, settings, [&](const cop::CopProgress&) { ++steps; });
+      cop::run_cop(test::context(), t, settings, [&](const cop::CopProgress&) { ++steps; });
   CHECK(steps == 60);
   CHECK_FALSE(r.scale_optimised);  // ground truth without a separate instance mesh
   REQUIRE(r.segments.size() == 1);
   // The yaws on each resting face; nothing to propagate from.
   REQUIRE(!r.resting.empty());
   CHECK(r.segments[0].starts.size() == r.resting.size() * settings.static_yaws);
-  const auto poses = results::complete_poses(b, cop::pose_samples(r));
+  const auto poses = cop::complete_poses(t, cop::pose_samples(r));
   REQUIRE(poses.size() == b.frames.size());
   const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
   INFO("ADD " << *m.segments[0].add_m << " m of a " << m.diameter_m << " m object, IoU "
               << *m.segments[0].iou);
   CHECK((*m.segments[0].add_success)[2]);
   CHECK(*m.segments[0].iou > 0.85);
-  const auto reports = cop::segment_reports(b, r);
+  const auto reports = outputs::segment_reports(b, r);
   CHECK(reports[0].frames_used.size() == 4);
   CHECK(reports[0].initialisations[reports[0].chosen].iou ==
         Approx(r.segments[0].starts[r.segments[0].chosen].iou));
@@ -344,7 +347,7 @@ TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop
   // Without ground-truth poses there is nothing to measure, and no choice to judge.
   hit::Bundle without_truth = b;
   without_truth.ground_truth.reset();
-  const auto unmeasured = cop::segment_reports(without_truth, r);
+  const auto unmeasured = outputs::segment_reports(without_truth, r);
   for (const auto& i : unmeasured[0].initialisations) CHECK_FALSE(i.ground_truth_add_m);
   CHECK(hitbench::segment_choices(b.segments, unmeasured, m.diameter_m).empty());
 }
@@ -352,6 +355,7 @@ TEST_CASE("COP finds a resting object, and its outputs cover every frame", "[cop
 TEST_CASE("COP weighs the physical terms of unstable segments on their own where asked", "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
+  const cop::Timeline t = hit::timeline(b);
   cop::CopSettings settings = few_steps();
   const auto physical = [&](const cop::CopResult& r, SegmentType type) {
     double sum = 0;
@@ -361,9 +365,9 @@ TEST_CASE("COP weighs the physical terms of unstable segments on their own where
     return sum;
   };
   REQUIRE(settings.lambda_phys_unstable == 0.0f);  // the default: off in unstable segments
-  const cop::CopResult apart = cop::run_cop(test::context(), b, settings);
+  const cop::CopResult apart = cop::run_cop(test::context(), t, settings);
   settings.lambda_phys_unstable.reset();  // SPEC.md's: lambda_phys there too
-  const cop::CopResult same = cop::run_cop(test::context(), b, settings);
+  const cop::CopResult same = cop::run_cop(test::context(), t, settings);
   CHECK(physical(same, SegmentType::Unstable) > 0);
   CHECK(physical(apart, SegmentType::Unstable) == 0);
   CHECK(physical(apart, SegmentType::Stable) > 0);
@@ -376,6 +380,7 @@ TEST_CASE("COP leaves fingertips far off the object unpulled in stable grasps", 
   // Middle, ring and little fingers held off the object.
   const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3,
                                   [](synth::SynthOptions& o) { o.fingers_off = 1; });
+  const cop::Timeline t = hit::timeline(b);
   cop::CopSettings settings = few_steps();
   REQUIRE(settings.pull_reach_stable == 0.01);  // the default
   const auto pull = [&](const cop::CopResult& r, SegmentType type) {
@@ -386,9 +391,9 @@ TEST_CASE("COP leaves fingertips far off the object unpulled in stable grasps", 
     return sum;
   };
   settings.pull_reach_stable = 0;  // SPEC.md's E_pull
-  const cop::CopResult all = cop::run_cop(test::context(), b, settings);
+  const cop::CopResult all = cop::run_cop(test::context(), t, settings);
   settings.pull_reach_stable = 0.001;
-  const cop::CopResult near = cop::run_cop(test::context(), b, settings);
+  const cop::CopResult near = cop::run_cop(test::context(), t, settings);
   REQUIRE(pull(all, SegmentType::Stable) > 0);
   CHECK(pull(near, SegmentType::Stable) < 0.5 * pull(all, SegmentType::Stable));
   CHECK(pull(near, SegmentType::Unstable) == pull(all, SegmentType::Unstable));
@@ -398,12 +403,13 @@ TEST_CASE("COP corrects the estimated hand in stable grasps, SPEC.md's layout on
           "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
+  const cop::Timeline t = hit::timeline(b);
   cop::CopSettings settings = few_steps();
   REQUIRE(settings.correct_hand);  // the default
   for (const bool correct : {true, false}) {
     INFO("correct_hand " << correct);
     settings.correct_hand = correct;
-    const cop::CopResult r = cop::run_cop(test::context(), b, settings);
+    const cop::CopResult r = cop::run_cop(test::context(), t, settings);
     for (std::size_t i = 0; i < b.segments.size(); ++i) {
       const bool stable = b.segments[i].type == SegmentType::Stable;
       for (const SolvedStart& st : r.segments[i].starts) {
@@ -419,12 +425,13 @@ TEST_CASE("HOMan: per-frame poses in every segment, smoothness instead of E_SG, 
           "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
+  const cop::Timeline t = hit::timeline(b);
   cop::CopSettings settings;
   settings.method = cop::Method::Homan;
   settings.iterations = 6;
   settings.frames = 3;
   settings.render_size = 48;
-  const cop::CopResult r = cop::run_cop(test::context(), b, settings);
+  const cop::CopResult r = cop::run_cop(test::context(), t, settings);
   CHECK(r.visits == std::vector<std::size_t>{0, 1, 2});
   for (const cop::SolvedSegment& s : r.segments) {
     CHECK(s.visits == 1);
@@ -445,9 +452,10 @@ TEST_CASE("COP coarse to fine: geometry weighs the same at half the render size 
           "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "stable:10", 4);
+  const cop::Timeline timeline = hit::timeline(b);
   const hit::Segment& seg = b.segments[0];
-  const cop::SegmentInput fine = cop::segment_input(b, seg, 4, 96);
-  const cop::SegmentInput coarse = cop::segment_input(b, seg, 4, 48);
+  const cop::SegmentInput fine = cop::segment_input(timeline, seg, 4, 96);
+  const cop::SegmentInput coarse = cop::segment_input(timeline, seg, 4, 48);
   REQUIRE(fine.frames == coarse.frames);
   const io::TriangleMesh mesh = io::load_mesh(b.object.mesh);
   ObjectMesh object{mesh.vertices, mesh.faces, angle_weighted_normals(mesh.vertices, mesh.faces)};
@@ -482,14 +490,15 @@ TEST_CASE("COP finds a resting object whatever the mesh's frame and the world's 
       o.random_object_frame = true;
       o.random_world_up = world;
     });
+    const cop::Timeline t = hit::timeline(b);
     REQUIRE(b.world_up);
     CHECK((std::abs((*b.world_up)[2] - 1) > 1e-3) == world);
     cop::CopSettings settings = resting_object_settings();
     settings.frames = 8;  // four 96-pixel frames leave a mug's up and down to chance
     settings.render_size = 128;
     settings.iterations = 100;
-    const cop::CopResult r = cop::run_cop(test::context(), b, settings);
-    const auto poses = results::complete_poses(b, cop::pose_samples(r));
+    const cop::CopResult r = cop::run_cop(test::context(), t, settings);
+    const auto poses = cop::complete_poses(t, cop::pose_samples(r));
     const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
     INFO("ADD " << *m.segments[0].add_m << " m of a " << m.diameter_m << " m object");
     CHECK((*m.segments[0].add_success)[2]);
@@ -502,6 +511,7 @@ TEST_CASE(
     "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:12", 5);
+  const cop::Timeline t = hit::timeline(b);
   cop::CopSettings settings = resting_object_settings();
   // The generated mug is z up: SPEC.md's ten upright starts. With the resting faces' forty, on
   // four 96-pixel frames an upside-down mug can fit the masks as well (the invariance test
@@ -510,8 +520,8 @@ TEST_CASE(
   REQUIRE(settings.coarse_render_size == -1);  // the default: half the render size
   REQUIRE(settings.coarse_fraction == 0.75);
   REQUIRE(settings.coarse_mesh_fraction == 0.25);
-  const cop::CopResult r = cop::run_cop(test::context(), b, settings);
-  const auto poses = results::complete_poses(b, cop::pose_samples(r));
+  const cop::CopResult r = cop::run_cop(test::context(), t, settings);
+  const auto poses = cop::complete_poses(t, cop::pose_samples(r));
   const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
   INFO("ADD " << *m.segments[0].add_m << " m of a " << m.diameter_m << " m object");
   CHECK((*m.segments[0].add_success)[2]);
@@ -521,6 +531,6 @@ TEST_CASE(
   CHECK(r.coarse_faces * 2 < faces);
   CHECK(r.coarse_mesh_error <= settings.coarse_mesh_error);
   settings.coarse_render_size = 96;
-  CHECK_THROWS_WITH(cop::run_cop(test::context(), b, settings),
+  CHECK_THROWS_WITH(cop::run_cop(test::context(), t, settings),
                     Catch::Contains("must be below the render size 96"));
 }

@@ -6,11 +6,12 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "cop/eigen_pose.h"
 #include "copvk/engine/error.h"
 #include "eval/metric_summary.h"
 #include "eval/run_metrics.h"
 #include "hit/bundle.h"
-#include "hit/eigen_pose.h"
+#include "hit/timeline.h"
 #include "hot3d/import_bundle.h"
 #include "io/triangle_mesh.h"
 #include "results/poses_file.h"
@@ -44,20 +45,20 @@ copvk::hit::Bundle generated(const copvk::test::TempDir& tmp, const std::string&
 
 // The ground truth with `change` applied in the object frame and `shift` in the camera frame,
 // as a run would write it, written and read back.
-std::vector<copvk::results::FramePose> poses_of(const copvk::hit::Bundle& b,
-                                                const copvk::test::TempDir& tmp,
-                                                const Isometry3d& change, const Vector3d& shift) {
-  std::vector<copvk::results::PoseSample> samples;
+std::vector<copvk::cop::FramePose> poses_of(const copvk::hit::Bundle& b,
+                                            const copvk::test::TempDir& tmp,
+                                            const Isometry3d& change, const Vector3d& shift) {
+  std::vector<copvk::cop::PoseSample> samples;
   for (std::size_t s = 0; s < b.segments.size(); ++s)
     for (std::size_t i = b.segments[s].first_index; i <= b.segments[s].last_index; ++i) {
       Isometry3d pose = truth_in_camera(b, i) * change;
       pose.pretranslate(shift);
-      samples.push_back({i, s, copvk::hit::matrix4(pose), 1.0});
+      samples.push_back({i, s, copvk::cop::matrix4(pose), 1.0});
     }
   const auto file = tmp / "poses.json";
   const std::string sha256 = copvk::hit::bundle_sha256(b);
-  copvk::results::write_poses_json(file, copvk::results::complete_poses(b, samples),
-                                   {b.name, sha256});
+  copvk::results::write_poses_json(
+      file, copvk::cop::complete_poses(copvk::hit::timeline(b), samples), {b.name, sha256});
   std::vector<std::string> warnings;
   const auto poses = copvk::results::read_poses_json(file, b, sha256, warnings);
   CHECK(warnings.empty());
@@ -65,14 +66,14 @@ std::vector<copvk::results::FramePose> poses_of(const copvk::hit::Bundle& b,
 }
 
 // Independently of eval: the mean over frames of the mean vertex distance.
-double naive_add(const copvk::hit::Bundle& b, const std::vector<copvk::results::FramePose>& poses) {
+double naive_add(const copvk::hit::Bundle& b, const std::vector<copvk::cop::FramePose>& poses) {
   const auto mesh = copvk::io::load_mesh(b.object.mesh);
   double sum = 0;
   for (const auto& p : poses) {
     std::size_t i = 0;
     while (b.frames[i].number != p.frame) ++i;
     const Isometry3d gt = truth_in_camera(b, i),
-                     pred = copvk::hit::isometry(p.T_camera_from_object);
+                     pred = copvk::cop::isometry(p.T_camera_from_object);
     double frame_sum = 0;
     for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
       const Vector3d x(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <set>
 
-#include "cop/grasp_priors_file.h"
 #include "copvk/optim/grasp_priors.h"
+#include "hit/grasp_priors_file.h"
 #include "support/files.h"
 
 using namespace copvk;
@@ -177,9 +177,9 @@ TEST_CASE("priors file: written priors read back the same", "[priors]") {
   test::TempDir dir;
   const auto written = example_priors();
   const auto file = dir / "priors.json";
-  cop::write_grasp_priors(file, written);
+  hit::write_grasp_priors(file, written);
   CHECK(dir.entries() == std::vector<std::string>{"priors.json"});
-  const auto read = cop::read_grasp_priors(file);
+  const auto read = hit::read_grasp_priors(file);
   CHECK(read.hand_frame == written.hand_frame);
   CHECK(read.frame == written.frame);
   CHECK(read.warnings.empty());
@@ -197,12 +197,12 @@ TEST_CASE("priors file: written priors read back the same", "[priors]") {
       CHECK(a.pose.translation == b.pose.translation);
     }
   }
-  CHECK(cop::grasp_priors_json(written)["copvk_priors"] == 1.1);
+  CHECK(hit::grasp_priors_json(written)["copvk_priors"] == 1.1);
   auto in_hand = written;
   in_hand.frame = cop::PriorFrame::Hand;
-  CHECK(cop::grasp_priors_json(in_hand)["copvk_priors"] == 1);
-  cop::write_grasp_priors(file, in_hand);
-  CHECK(cop::read_grasp_priors(file).frame == cop::PriorFrame::Hand);
+  CHECK(hit::grasp_priors_json(in_hand)["copvk_priors"] == 1);
+  hit::write_grasp_priors(file, in_hand);
+  CHECK(hit::read_grasp_priors(file).frame == cop::PriorFrame::Hand);
   const auto mug = cop::find_grasp_priors(read, "mug", "right");
   REQUIRE(mug);
   CHECK(mug->size() == 2);
@@ -214,14 +214,14 @@ TEST_CASE("priors file: malformed files are rejected, naming the file and the JS
           "[priors]") {
   test::TempDir dir;
   const auto file = dir.write("p.json", kGood);
-  CHECK(cop::read_grasp_priors(file).sets.size() == 1);
+  CHECK(hit::read_grasp_priors(file).sets.size() == 1);
   // Format 1.0 has no frame: the bundles' hand frames.
-  CHECK(cop::read_grasp_priors(file).frame == cop::PriorFrame::Hand);
+  CHECK(hit::read_grasp_priors(file).frame == cop::PriorFrame::Hand);
   dir.write("p.json", with("\"hand_frame\"", "\"frame\": \"palm\", \"hand_frame\""));
-  CHECK(cop::read_grasp_priors(file).frame == cop::PriorFrame::Palm);
+  CHECK(hit::read_grasp_priors(file).frame == cop::PriorFrame::Palm);
   const auto rejects = [&](const std::string& content, const std::string& expected) {
     dir.write("p.json", content);
-    const std::string message = test::error_message([&] { cop::read_grasp_priors(file); });
+    const std::string message = test::error_message([&] { hit::read_grasp_priors(file); });
     CHECK_THAT(message, Contains(file.string() + ": " + expected));
   };
   rejects("[1, 2]", "expected a JSON object, got an array of 2");
@@ -246,13 +246,13 @@ TEST_CASE("priors file: malformed files are rejected, naming the file and the JS
   rejects(with("]}]}", "]}, " + entry.substr(0, entry.size() - 2) + "]}"),
           "priors[1]: a second entry for category \"mug\", hand right");
   dir.write("p.json", with("\"hand_frame\"", "\"hand_frames\": 1, \"hand_frame\""));
-  const auto warned = cop::read_grasp_priors(file);
+  const auto warned = hit::read_grasp_priors(file);
   REQUIRE(warned.warnings.size() == 1);
   CHECK_THAT(warned.warnings[0], Contains("hand_frames: unknown member"));
 }
 
 TEST_CASE("priors file: the shipped EPIC priors load, 9 categories x 2 hands", "[priors]") {
-  const auto priors = cop::read_grasp_priors("assets/priors/epic_synth_priors.json");
+  const auto priors = hit::read_grasp_priors("assets/priors/epic_synth_priors.json");
   CHECK(priors.frame == cop::PriorFrame::Palm);
   CHECK_THAT(priors.hand_frame, Contains("palm"));
   CHECK(priors.warnings.empty());

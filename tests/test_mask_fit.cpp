@@ -5,14 +5,15 @@
 
 #include <algorithm>
 
+#include "cop/eigen_pose.h"
 #include "cop/segment_input.h"
 #include "cop/tracked_start.h"
 #include "cop/unseen_hand_frames.h"
 #include "copvk/optim/mesh_normals.h"
 #include "eval/ground_truth_pose.h"
 #include "hit/bundle.h"
-#include "hit/eigen_pose.h"
 #include "hit/object_mesh.h"
+#include "hit/timeline.h"
 #include "support/files.h"
 #include "support/ground_truth.h"
 #include "support/test_context.h"
@@ -46,26 +47,26 @@ SegmentEnergies mask_energies(const hit::Bundle& b) {
 }
 
 // The true pose at every frame whose segment can use it, as if COP had solved each exactly.
-std::vector<results::PoseSample> truth_samples(const hit::Bundle& b,
-                                               const std::vector<std::size_t>& unseen) {
-  std::vector<results::PoseSample> out;
+std::vector<cop::PoseSample> truth_samples(const hit::Bundle& b,
+                                           const std::vector<std::size_t>& unseen) {
+  std::vector<cop::PoseSample> out;
   for (std::size_t s = 0; s < b.segments.size(); ++s)
     for (std::size_t i = b.segments[s].first_index; i <= b.segments[s].last_index; ++i)
       if (std::find(unseen.begin(), unseen.end(), i) == unseen.end())
-        out.push_back({i, s, hit::matrix4(test::truth_in_camera(b, i)), 1.0});
+        out.push_back({i, s, cop::matrix4(test::truth_in_camera(b, i)), 1.0});
   return out;
 }
 
 // ADD (metres) over `frames` of the poses completed from `samples`.
-double add_over(const hit::Bundle& b, const std::vector<results::PoseSample>& samples,
+double add_over(const hit::Bundle& b, const std::vector<cop::PoseSample>& samples,
                 const std::vector<std::size_t>& frames) {
-  const auto poses = results::complete_poses(b, samples);
+  const auto poses = cop::complete_poses(hit::timeline(b), samples);
   std::vector<Eigen::Isometry3d> camera_from_object;
   for (std::size_t i : frames) {
     const auto it = std::find_if(poses.begin(), poses.end(),
                                  [&](const auto& p) { return p.frame == b.frames[i].number; });
     REQUIRE(it != poses.end());
-    camera_from_object.push_back(hit::isometry(it->T_camera_from_object));
+    camera_from_object.push_back(cop::isometry(it->T_camera_from_object));
   }
   return *eval::mean_add_m(b, eval::eval_object(b), frames, camera_from_object, 1.0);
 }
@@ -78,7 +79,7 @@ TEST_CASE("Frames whose hand is not seen are fitted to the object mask from thei
   hit::Bundle b = pick_up_and_grasp(tmp);
   REQUIRE(b.segments.back().type == hit::SegmentType::Stable);
   const hit::Segment& grasp = b.segments.back();
-  CHECK(cop::unseen_hand_frames(b).empty());
+  CHECK(cop::unseen_hand_frames(hit::timeline(b)).empty());
 
   // The hand estimator loses the hand for four frames early in the grasp, and for its last
   // eight, while the hand carries the object on: nothing follows it there but the mask.
@@ -92,9 +93,10 @@ TEST_CASE("Frames whose hand is not seen are fitted to the object mask from thei
     b.hands.at(*grasp.hand).T_camera_from_hand[i].reset();
     REQUIRE(b.frames[i].object_visible);
   }
-  CHECK(cop::unseen_hand_frames(b) == lost);
+  const cop::Timeline t = hit::timeline(b);
+  CHECK(cop::unseen_hand_frames(t) == lost);
 
-  const std::vector<results::PoseSample> samples = truth_samples(b, lost);
+  const std::vector<cop::PoseSample> samples = truth_samples(b, lost);
   const double held = add_over(b, samples, end);
   const double interpolated = add_over(b, samples, middle);
   const double diameter = eval::eval_object(b).diameter_m;
@@ -103,12 +105,12 @@ TEST_CASE("Frames whose hand is not seen are fitted to the object mask from thei
   REQUIRE(held > 0.1 * diameter);  // the object moves on in the hand
 
   SegmentEnergies energies = mask_energies(b);
-  auto tracked = cop::track_unseen_hand_frames(energies, b, samples, kRenderSize, {});
+  auto tracked = cop::track_unseen_hand_frames(energies, t, samples, kRenderSize, {});
   REQUIRE(tracked.size() == lost.size());
   std::sort(tracked.begin(), tracked.end(), [](const auto& x, const auto& y) {
     return x.fit.pose.frame_index < y.fit.pose.frame_index;
   });
-  std::vector<results::PoseSample> with_tracked = samples;
+  std::vector<cop::PoseSample> with_tracked = samples;
   for (std::size_t k = 0; k < tracked.size(); ++k) {
     const cop::MaskFit& f = tracked[k].fit;
     CHECK(f.pose.frame_index == lost[k]);
@@ -118,7 +120,7 @@ TEST_CASE("Frames whose hand is not seen are fitted to the object mask from thei
     CHECK(f.iou >= f.start_iou);
     CHECK(f.iou > 0.8);
     with_tracked.push_back({f.pose.frame_index, tracked[k].segment,
-                            hit::matrix4(f.pose.T_camera_from_object), f.pose.scale, true});
+                            cop::matrix4(f.pose.T_camera_from_object), f.pose.scale, true});
   }
   const double fitted_end = add_over(b, with_tracked, end);
   const double fitted_middle = add_over(b, with_tracked, middle);
@@ -127,7 +129,7 @@ TEST_CASE("Frames whose hand is not seen are fitted to the object mask from thei
   CHECK(fitted_end < 0.4 * held);
   CHECK(fitted_middle < interpolated);
 
-  const auto poses = results::complete_poses(b, with_tracked);
+  const auto poses = cop::complete_poses(t, with_tracked);
   std::size_t mask_only = 0;
   for (const auto& p : poses) mask_only += p.mask_only;
   CHECK(mask_only == lost.size());
@@ -141,11 +143,12 @@ TEST_CASE("A grasp's tracked start follows the object from the static segment by
   REQUIRE(b.segments[1].type == hit::SegmentType::Unstable);
   const hit::Segment &rest = b.segments[0], &grasp = b.segments[2];
   const Eigen::Isometry3d world_from_object =
-      hit::isometry(*b.ground_truth->T_world_from_object[rest.last_index]);
-  const auto grasp_in = cop::segment_input(b, grasp, 6, kRenderSize);
+      cop::isometry(*b.ground_truth->T_world_from_object[rest.last_index]);
+  const cop::Timeline t = hit::timeline(b);
+  const auto grasp_in = cop::segment_input(t, grasp, 6, kRenderSize);
   SegmentEnergies energies = mask_energies(b);
   const auto start =
-      cop::tracked_start(energies, b, 0, world_from_object, 1.0, 2, grasp_in, kRenderSize, {});
+      cop::tracked_start(energies, t, 0, world_from_object, 1.0, 2, grasp_in, kRenderSize, {});
   REQUIRE(start);
   CHECK_THAT(start->source, Catch::StartsWith("tracked from segment 0 (static), "));
   CHECK(start->scale == 1.0);
@@ -154,7 +157,7 @@ TEST_CASE("A grasp's tracked start follows the object from the static segment by
   // Against the truth at the grasp's first frame, in the hand frame: the start and the object
   // left where it rested.
   const std::size_t g = grasp.first_index;
-  const Eigen::Isometry3d camera_from_hand = *cop::camera_from_segment_frame(b, grasp, g);
+  const Eigen::Isometry3d camera_from_hand = *cop::camera_from_segment_frame(t, grasp, g);
   const eval::EvalObject object = eval::eval_object(b);
   const auto add = [&](const Eigen::Isometry3d& hand_from_object) {
     const Eigen::Isometry3d pose = camera_from_hand * hand_from_object;
@@ -162,7 +165,7 @@ TEST_CASE("A grasp's tracked start follows the object from the static segment by
     return *eval::mean_add_m(b, object, {&frame, 1}, {&pose, 1}, 1.0);
   };
   const Eigen::Isometry3d left_at_rest = camera_from_hand.inverse() *
-                                         hit::isometry(*b.frames[g].T_world_from_camera).inverse() *
+                                         cop::isometry(*b.frames[g].T_world_from_camera).inverse() *
                                          world_from_object;
   const double rested = add(left_at_rest), followed = add(start->T_frame_from_object);
   INFO("ADD at the grasp's first frame: " << followed << " m followed, " << rested
@@ -173,7 +176,7 @@ TEST_CASE("A grasp's tracked start follows the object from the static segment by
   CHECK(followed < 0.3 * rested);
 
   // Without a camera pose at the static segment's edge there is no world to carry it through.
-  hit::Bundle no_camera = b;
+  cop::Timeline no_camera = t;
   no_camera.frames[rest.last_index].T_world_from_camera.reset();
   CHECK_FALSE(cop::tracked_start(energies, no_camera, 0, world_from_object, 1.0, 2, grasp_in,
                                  kRenderSize, {}));

@@ -10,13 +10,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "cop/rigid.h"
 #include "hit/bundle.h"
+#include "hit/timeline.h"
 #include "io/image_io.h"
 #include "io/triangle_mesh.h"
 #include "results/overlay.h"
 #include "results/poses_file.h"
 #include "results/progress.h"
-#include "results/rigid.h"
 #include "results/run_files.h"
 #include "results/scene_glb.h"
 #include "support/files.h"
@@ -31,7 +32,7 @@ namespace {
 Matrix4 pose(double degrees_about_z, double x, double y, double z) {
   const Eigen::Matrix3d r(
       Eigen::AngleAxisd(degrees_about_z * M_PI / 180, Eigen::Vector3d::UnitZ()));
-  Matrix4 m = results::identity4();
+  Matrix4 m = cop::identity4();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) m[4 * i + j] = r(i, j);
   m[3] = x, m[7] = y, m[11] = z;
@@ -50,11 +51,11 @@ TEST_CASE("poses: every frame once, optimised frames kept, the rest interpolated
   // segments static [100, 101], stable [101, 104] left, unstable [104, 105] left. The hand moves
   // by 2 cm in frame 103, so interpolating in the hand frame and in the world frame differ there.
   (*b.hands.at("left").T_camera_from_hand[3])[3] = 0.02;
-  const std::vector<results::PoseSample> samples = {{0, 0, pose(0, 0, 0, 0.5), 1.0},
-                                                    {1, 1, pose(0, 0, 0, 0.5), 1.0},
-                                                    {4, 1, pose(90, 0.06, 0, 0.5), 1.3},
-                                                    {5, 2, pose(90, 0.06, 0, 0.5), 1.3}};
-  const auto poses = results::complete_poses(b, samples);
+  const std::vector<cop::PoseSample> samples = {{0, 0, pose(0, 0, 0, 0.5), 1.0},
+                                                {1, 1, pose(0, 0, 0, 0.5), 1.0},
+                                                {4, 1, pose(90, 0.06, 0, 0.5), 1.3},
+                                                {5, 2, pose(90, 0.06, 0, 0.5), 1.3}};
+  const auto poses = cop::complete_poses(hit::timeline(b), samples);
   REQUIRE(poses.size() == 6);
   for (int t = 0; t < 6; ++t) CHECK(poses[t].frame == 100 + t);
   CHECK(poses[0].segment == 0);
@@ -80,8 +81,8 @@ TEST_CASE("poses: every frame once, optimised frames kept, the rest interpolated
   // The rigid helpers: a transform times its inverse is the identity.
   for (const auto& p : poses) {
     const Matrix4 id =
-        results::multiply(results::inverse_rigid(p.T_camera_from_object), p.T_camera_from_object);
-    for (int k = 0; k < 16; ++k) CHECK(id[k] == Approx(results::identity4()[k]).margin(1e-12));
+        cop::multiply(cop::inverse_rigid(p.T_camera_from_object), p.T_camera_from_object);
+    for (int k = 0; k < 16; ++k) CHECK(id[k] == Approx(cop::identity4()[k]).margin(1e-12));
   }
 
   results::write_poses_json(dir / "poses.json", poses, {"mug_1", std::string(64, 'a')});
@@ -96,11 +97,11 @@ TEST_CASE("poses: every frame once, optimised frames kept, the rest interpolated
   CHECK(doc["frames"][5]["scale"].get<double>() == Approx(1.3));
 
   CHECK_THAT(test::error_message([&] {
-               results::complete_poses(b, {samples[0], samples[1]});
+               cop::complete_poses(hit::timeline(b), {samples[0], samples[1]});
              }),
              Contains("segment 2 (unstable 104-105) has no optimised frame"));
   CHECK_THAT(test::error_message([&] {
-               results::complete_poses(b, {{5, 0, pose(0, 0, 0, 1), 1}});
+               cop::complete_poses(hit::timeline(b), {{5, 0, pose(0, 0, 0, 1), 1}});
              }),
              Contains("outside its segment"));
 }

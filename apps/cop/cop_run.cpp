@@ -5,13 +5,12 @@
 #include <chrono>
 #include <cstdio>
 
+#include "cop/eigen_pose.h"
 #include "cop/initialisations.h"
-#include "cop/run_outputs.h"
 #include "cop/tracked_start.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/mesh_simplification.h"
-#include "hit/object_mesh.h"
 
 namespace copvk::cop {
 namespace {
@@ -22,11 +21,10 @@ struct ObjectModel {
   double silhouette_area = 0;                        // mean, m^2
 };
 
-ObjectModel object_model(const hit::Bundle& b) {
-  const io::TriangleMesh mesh = hit::object_mesh_metres(b);
+ObjectModel object_model(const Timeline& b) {
   ObjectModel o;
-  o.mesh.vertices = mesh.vertices;
-  o.mesh.faces = mesh.faces;
+  o.mesh.vertices = b.object.vertices;
+  o.mesh.faces = b.object.faces;
   o.mesh.normals = angle_weighted_normals(o.mesh.vertices, o.mesh.faces);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
   for (std::size_t i = 0; i < o.mesh.vertices.size(); i += 3) {
@@ -53,7 +51,7 @@ float blur_scale(const CopSettings& c) {
   return float(c.render_size * c.render_size) / (256.0f * 256.0f);
 }
 
-SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool scale,
+SolverSettings solver_settings(const CopSettings& c, SegmentType type, bool scale,
                                const SegmentInput& input, const VertexMoments& moments) {
   SolverSettings s;
   s.sigma_start = c.sigma_start_256 * blur_scale(c);
@@ -63,12 +61,12 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
   s.iterations = c.iterations;
   s.adam.learning_rate = c.learning_rate;
   s.optimise_scale = scale;
-  const bool hand = type != hit::SegmentType::Static;
+  const bool hand = type != SegmentType::Static;
   GeometryTerms& g = s.weights.geometry;
   g.stable_grasp = hand && c.method != Method::Dynamic && c.method != Method::Homan &&
-                   (type == hit::SegmentType::Stable || c.unstable_sg);
-  const bool corrected = c.correct_hand && g.stable_grasp && type == hit::SegmentType::Stable &&
-                         c.method != Method::Rigid;
+                   (type == SegmentType::Stable || c.unstable_sg);
+  const bool corrected =
+      c.correct_hand && g.stable_grasp && type == SegmentType::Stable && c.method != Method::Rigid;
   s.layout = c.method == Method::Homan            ? PoseLayout::PerFrame
              : !hand || c.method == Method::Rigid ? PoseLayout::Shared
              : corrected                          ? PoseLayout::CorrectedHand
@@ -77,13 +75,13 @@ SolverSettings solver_settings(const CopSettings& c, hit::SegmentType type, bool
   if (c.method == Method::Homan)
     s.smoothness = TemporalSmoothness{c.lambda_smooth, moments, input.camera_from_frame};
   g.stable_grasp_weight = c.lambda_sg;
-  g.physical_weight = type == hit::SegmentType::Unstable && c.lambda_phys_unstable
+  g.physical_weight = type == SegmentType::Unstable && c.lambda_phys_unstable
                           ? *c.lambda_phys_unstable
                           : c.lambda_phys;
   g.push = g.pull = hand && g.physical_weight > 0;
-  const double reach = type == hit::SegmentType::Unstable ? c.pull_reach_unstable
-                       : type == hit::SegmentType::Stable ? c.pull_reach_stable
-                                                          : 0;
+  const double reach = type == SegmentType::Unstable ? c.pull_reach_unstable
+                       : type == SegmentType::Stable ? c.pull_reach_stable
+                                                     : 0;
   if (reach > 0) g.pull_reach = float(reach);
   return s;
 }
@@ -99,17 +97,17 @@ MaskFitSettings mask_fit_settings(const CopSettings& c) {
 
 // The static segment beyond an unstable neighbour of stable grasp `to` on the side `step`
 // (-1 before, +1 after), where there is one.
-std::optional<std::size_t> static_beyond_unstable(const hit::Bundle& b, std::size_t to, int step) {
+std::optional<std::size_t> static_beyond_unstable(const Timeline& b, std::size_t to, int step) {
   const long u = long(to) + step, s = long(to) + 2 * step;
   if (s < 0 || s >= long(b.segments.size())) return std::nullopt;
-  if (b.segments[std::size_t(u)].type != hit::SegmentType::Unstable ||
-      b.segments[std::size_t(s)].type != hit::SegmentType::Static)
+  if (b.segments[std::size_t(u)].type != SegmentType::Unstable ||
+      b.segments[std::size_t(s)].type != SegmentType::Static)
     return std::nullopt;
   return std::size_t(s);
 }
 
-std::string describe(const hit::Segment& s, std::size_t index) {
-  return "segment " + std::to_string(index) + " (" + hit::segment_type_name(s.type) + " " +
+std::string describe(const Segment& s, std::size_t index) {
+  return "segment " + std::to_string(index) + " (" + segment_type_name(s.type) + " " +
          std::to_string(s.first) + "-" + std::to_string(s.last) + ")";
 }
 
@@ -143,6 +141,21 @@ std::string method_names() {
 
 int coarse_render_size(const CopSettings& c) {
   return c.coarse_render_size < 0 ? c.render_size / 2 : c.coarse_render_size;
+}
+
+std::vector<PoseSample> pose_samples(const CopResult& r) {
+  std::vector<PoseSample> out;
+  for (std::size_t si = 0; si < r.segments.size(); ++si) {
+    const SolvedSegment& s = r.segments[si];
+    const SolvedStart& best = s.starts[s.chosen];
+    for (std::size_t t = 0; t < s.input.frames.size(); ++t)
+      out.push_back({s.input.frames[t], si, matrix4(s.input.camera_from_frame[t] * best.poses[t]),
+                     best.scale});
+  }
+  for (const TrackedFrame& f : r.unseen_hand)
+    out.push_back({f.fit.pose.frame_index, f.segment, matrix4(f.fit.pose.T_camera_from_object),
+                   f.fit.pose.scale, true});
+  return out;
 }
 
 std::size_t choose_start(const SolvedSegment& s, Select select, std::string& reason) {
@@ -189,7 +202,7 @@ std::size_t choose_start(const SolvedSegment& s, Select select, std::string& rea
   return *best;
 }
 
-std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Order order) {
+std::vector<std::size_t> visiting_order(const Timeline& b, Method method, Order order) {
   const std::size_t N = b.segments.size();
   std::vector<std::size_t> out;
   if (!propagates(method) || order == Order::Forward) {
@@ -200,7 +213,7 @@ std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Ord
   for (std::size_t i = 0; i < N; ++i) {
     const auto& s = b.segments[i];
     const std::size_t length = s.last_index - s.first_index + 1;
-    if (s.type == hit::SegmentType::Static && length > longest) {
+    if (s.type == SegmentType::Static && length > longest) {
       longest = length;
       start = i;
     }
@@ -211,10 +224,11 @@ std::vector<std::size_t> visiting_order(const hit::Bundle& b, Method method, Ord
   return out;
 }
 
-CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSettings& c,
+CopResult run_cop(const Context& context, const Timeline& b, const CopSettings& c,
                   const std::function<void(const CopProgress&)>& on_step) {
+  check_timeline(b);
   if (c.frames == 0 || c.frames > GeometryEnergies::kMaxFrames)
-    fail_input("--frames " + std::to_string(c.frames) + ": expected 1 to " +
+    fail_input("CopSettings::frames is " + std::to_string(c.frames) + ": expected 1 to " +
                std::to_string(GeometryEnergies::kMaxFrames) + " frames per segment");
   const ObjectModel object = object_model(b);
   RenderSettings render;
@@ -245,10 +259,9 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   }
 
   result.scale_optimised =
-      c.scale == ScaleMode::Optimise ||
-      (c.scale == ScaleMode::Auto && !(b.ground_truth && !b.ground_truth->object_mesh));
+      c.scale == ScaleMode::Optimise || (c.scale == ScaleMode::Auto && !b.object.is_instance);
   if (std::any_of(b.segments.begin(), b.segments.end(),
-                  [](const hit::Segment& s) { return s.type == hit::SegmentType::Static; }))
+                  [](const Segment& s) { return s.type == SegmentType::Static; }))
     result.resting =
         resting_orientations(b, object.mesh.vertices, object.mesh.faces, c.static_starts);
   result.visits = visiting_order(b, c.method, c.order);
@@ -263,15 +276,15 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
   std::optional<std::size_t> previous;
   for (std::size_t v = 0; v < result.visits.size(); ++v) {
     const std::size_t si = result.visits[v];
-    const hit::Segment& seg = b.segments[si];
+    const Segment& seg = b.segments[si];
     SolvedSegment& solved = result.segments[si];
     std::vector<SegmentStart> starts;
     if (solved.visits == 0) {
-      if (seg.type == hit::SegmentType::Static)
+      if (seg.type == SegmentType::Static)
         starts =
             static_starts(b, solved.input, result.resting, object.centre, 1.0, c.static_yaws,
                           c.static_starts == StaticStarts::Resting ? object.silhouette_area : 0.0);
-      else if (seg.type == hit::SegmentType::Stable)
+      else if (seg.type == SegmentType::Stable)
         starts = stable_starts(c.priors, b.object.category, *seg.hand, solved.input, object.centre,
                                1.0, c.spread_starts);
       else
@@ -284,7 +297,7 @@ CopResult run_cop(const Context& context, const hit::Bundle& b, const CopSetting
                                         solved.input, c.into_unstable == IntoUnstable::AtRest));
     }
     const auto begin = std::chrono::steady_clock::now();
-    if (seg.type == hit::SegmentType::Stable && c.tracked_start && propagates(c.method))
+    if (seg.type == SegmentType::Stable && c.tracked_start && propagates(c.method))
       for (int side = 0; side < 2; ++side) {
         const auto from = static_beyond_unstable(b, si, side == 0 ? -1 : 1);
         if (!from || tracked[si][side] || result.segments[*from].visits == 0) continue;

@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "cop/grasp_priors_file.h"
+#include "cop/frame_poses.h"
+#include "cop/grasp_prior_sets.h"
 #include "cop/initialisations.h"
 #include "cop/segment_input.h"
+#include "cop/timeline.h"
 #include "cop/unseen_hand_frames.h"
 #include "copvk/engine/context.h"
 #include "copvk/optim/segment_solver.h"
-#include "hit/bundle.h"
 
 namespace copvk::cop {
 
@@ -92,8 +93,8 @@ struct CopSettings {
   // same fraction of the crop at any R: from SPEC.md's 1.64 at the first step down to
   // sigma_end at the last (SegmentSolver's coarse-to-fine schedule).
   float sigma_start_256 = 1.64f, sigma_end_256 = 0.1f;
-  // Auto: held at 1 where the bundle's ground truth says object.mesh is the instance itself
-  // (ground truth without ground_truth.object_mesh), optimised otherwise.
+  // Auto: held at 1 where the timeline's object is the instance itself
+  // (ObjectTemplate::is_instance), optimised otherwise.
   ScaleMode scale = ScaleMode::Auto;
   const GraspPriors* priors = nullptr;
   // Stable grasps of a category without priors start from this many rotations spread over
@@ -155,7 +156,11 @@ struct CopResult {
 // first segment where there is none), sweeps back to the first, forward to the last and back
 // to the start ([S, U, G] -> 0 1 2 1 0); Forward is 0 .. N-1. Methods without propagation
 // visit each segment once, in order.
-std::vector<std::size_t> visiting_order(const hit::Bundle& bundle, Method method, Order order);
+std::vector<std::size_t> visiting_order(const Timeline& timeline, Method method, Order order);
+
+// The chosen initialisation's pose at every sampled frame and the fitted unseen-hand frames,
+// in the camera frame (complete_poses gives every frame's from them).
+std::vector<PoseSample> pose_samples(const CopResult& result);
 
 // The best of a segment's starts by `select` among those that ran to the end without
 // diverging, else among the dropped ones, and why ("highest mean IoU (0.912)"); by IoU, of
@@ -167,7 +172,7 @@ std::size_t choose_start(const SolvedSegment& segment, Select select, std::strin
 
 // Throws copvk::Error (InvalidInput) for a segment without usable frames, (Numerical) when
 // every initialisation of a segment diverges. `on_step` is called after each optimiser step.
-CopResult run_cop(const Context& context, const hit::Bundle& bundle, const CopSettings& settings,
+CopResult run_cop(const Context& context, const Timeline& timeline, const CopSettings& settings,
                   const std::function<void(const CopProgress&)>& on_step = {});
 
 }  // namespace copvk::cop

@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <numbers>
 
+#include "cop/eigen_pose.h"
 #include "copvk/optim/grasp_priors.h"
 #include "copvk/optim/palm_frame.h"
 #include "copvk/optim/resting_poses.h"
-#include "hit/eigen_pose.h"
 
 namespace copvk::cop {
 namespace {
@@ -18,13 +18,13 @@ constexpr double kFallbackDepth = 0.5;  // metres, SPEC.md
 constexpr double kMinRaySpread = 2 * std::numbers::pi / 180;
 constexpr double kZUpAngle = 10 * std::numbers::pi / 180;
 
-Eigen::Vector3d world_up(const hit::Bundle& b) {
-  const auto up = hit::world_up_or_z(b);
+Eigen::Vector3d world_up(const Timeline& b) {
+  const auto up = world_up_or_z(b);
   return {up[0], up[1], up[2]};
 }
 
-Eigen::Isometry3d world_from_camera(const hit::Bundle& b, std::size_t i) {
-  return hit::isometry(*b.frames[i].T_world_from_camera);
+Eigen::Isometry3d world_from_camera(const Timeline& b, std::size_t i) {
+  return isometry(*b.frames[i].T_world_from_camera);
 }
 
 double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -73,14 +73,14 @@ double mean_silhouette_area(std::span<const float> vertices) {
   return sum / double(directions);
 }
 
-Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& in,
+Eigen::Vector3d triangulate_mask_rays(const Timeline& b, const SegmentInput& in,
                                       double silhouette_area) {
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero(), mean_centre = Eigen::Vector3d::Zero(),
                   mean_direction = Eigen::Vector3d::Zero();
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> rays;
   for (std::size_t t = 0; t < in.frames.size(); ++t) {
-    const hit::Camera& cam = b.frames[in.frames[t]].camera;
+    const Camera& cam = b.frames[in.frames[t]].camera;
     const Eigen::Isometry3d W = world_from_camera(b, in.frames[t]);
     const Eigen::Vector2d& c = in.mask_centroids[t];
     const Eigen::Vector3d d =
@@ -97,8 +97,7 @@ Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& 
   double depth = kFallbackDepth;
   const auto largest = std::max_element(in.mask_pixels.begin(), in.mask_pixels.end());
   if (silhouette_area > 0 && largest != in.mask_pixels.end() && *largest > 0) {
-    const hit::Camera& cam =
-        b.frames[in.frames[std::size_t(largest - in.mask_pixels.begin())]].camera;
+    const Camera& cam = b.frames[in.frames[std::size_t(largest - in.mask_pixels.begin())]].camera;
     depth = std::sqrt(cam.fx * cam.fy * silhouette_area / double(*largest));
   }
   const Eigen::Vector3d fallback = mean_centre + depth * mean_direction.normalized();
@@ -111,7 +110,7 @@ Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& b, const SegmentInput& 
   return p;
 }
 
-std::vector<RestingOrientation> resting_orientations(const hit::Bundle& b,
+std::vector<RestingOrientation> resting_orientations(const Timeline& b,
                                                      std::span<const float> vertices,
                                                      std::span<const std::uint32_t> faces,
                                                      StaticStarts mode, double min_probability,
@@ -139,7 +138,7 @@ std::vector<RestingOrientation> resting_orientations(const hit::Bundle& b,
   return out;
 }
 
-std::vector<SegmentStart> static_starts(const hit::Bundle& b, const SegmentInput& in,
+std::vector<SegmentStart> static_starts(const Timeline& b, const SegmentInput& in,
                                         const std::vector<RestingOrientation>& orientations,
                                         const Eigen::Vector3d& object_centre, double scale,
                                         std::size_t yaws, double silhouette_area) {
@@ -231,10 +230,10 @@ std::vector<SegmentStart> unstable_starts(double scale) {
   return {s};
 }
 
-SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const SegmentInput& from_in,
+SegmentStart propagated_start(const Timeline& b, std::size_t from, const SegmentInput& from_in,
                               const std::vector<Eigen::Isometry3d>& poses, double scale,
                               std::size_t to, const SegmentInput& to_in, bool at_rest) {
-  const hit::Segment& fs = b.segments[from];
+  const Segment& fs = b.segments[from];
   // The solved frame nearest the other segment, and the other segment's frame nearest that.
   const std::size_t edge = to > from ? fs.last_index : fs.first_index;
   const std::size_t t_from = nearest_frame(from_in.frames, edge);
@@ -251,17 +250,17 @@ SegmentStart propagated_start(const hit::Bundle& b, std::size_t from, const Segm
   // Next to a resting object the hand reaches, grips and lets go while the object stays put
   // until it is lifted: it starts where the static segment has it in every frame, not moving
   // with the hand as it would if the transition frame's T_hand_from_object were kept.
-  const bool rests = at_rest && fs.type == hit::SegmentType::Static &&
-                     b.segments[to].type == hit::SegmentType::Unstable &&
+  const bool rests = at_rest && fs.type == SegmentType::Static &&
+                     b.segments[to].type == SegmentType::Unstable &&
                      std::all_of(to_in.frames.begin(), to_in.frames.end(),
                                  [&](std::size_t h) { return b.frames[h].T_world_from_camera; });
   if (rests)
     for (std::size_t t = 0; t < to_in.frames.size(); ++t)
       s.per_frame.push_back(to_in.camera_from_frame[t].inverse() * at_frame(to_in.frames[t]));
   s.scale = scale;
-  s.preference = b.segments[to].type == hit::SegmentType::Static ? 0 : 1;
-  s.source = "propagated from segment " + std::to_string(from) + " (" +
-             hit::segment_type_name(fs.type) + ")" + (rests ? ", at rest" : "");
+  s.preference = b.segments[to].type == SegmentType::Static ? 0 : 1;
+  s.source = "propagated from segment " + std::to_string(from) + " (" + segment_type_name(fs.type) +
+             ")" + (rests ? ", at rest" : "");
   return s;
 }
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "cop/grasp_priors_file.h"
+#include "cop/grasp_prior_sets.h"
 #include "cop/segment_input.h"
+#include "cop/timeline.h"
 #include "copvk/optim/segment_solver.h"
-#include "hit/bundle.h"
 
 namespace copvk::cop {
 
@@ -23,7 +23,7 @@ double mean_silhouette_area(std::span<const float> vertices);
 // the mean ray from the mean camera centre, at the depth where an object of `silhouette_area`
 // (m^2; mean_silhouette_area) covers as many pixels as the largest of the masks, or 0.5 m
 // (SPEC.md) where silhouette_area is 0.
-Eigen::Vector3d triangulate_mask_rays(const hit::Bundle& bundle, const SegmentInput& input,
+Eigen::Vector3d triangulate_mask_rays(const Timeline& timeline, const SegmentInput& input,
                                       double silhouette_area = 0);
 
 // How static segments start: the object on each of its likely resting faces (from the mesh,
@@ -45,18 +45,15 @@ struct RestingOrientation {
 // probability at least `min_probability` (at most `max_poses`; the most stable always; a slim
 // bottle dropped at random stands upright 2 % of the time), each turned so that
 // its face lies on a plane normal to the world's up. Paper: the mesh's z axis along world up.
-std::vector<RestingOrientation> resting_orientations(const hit::Bundle& bundle,
-                                                     std::span<const float> vertices,
-                                                     std::span<const std::uint32_t> faces,
-                                                     StaticStarts mode,
-                                                     double min_probability = 0.005,
-                                                     std::size_t max_poses = 4);
+std::vector<RestingOrientation> resting_orientations(
+    const Timeline& timeline, std::span<const float> vertices, std::span<const std::uint32_t> faces,
+    StaticStarts mode, double min_probability = 0.005, std::size_t max_poses = 4);
 
 // Static: each orientation at `yaws` turns 2 pi i / yaws about the world's up, the object's
 // centre at the triangulated point (triangulate_mask_rays with `silhouette_area`). Where the
 // masks cannot choose (cop::choose_start), the mesh's own z up wins (the CAD convention of
 // EPIC-HIT's templates, SPEC.md's assumption), then the steadier face.
-std::vector<SegmentStart> static_starts(const hit::Bundle& bundle, const SegmentInput& input,
+std::vector<SegmentStart> static_starts(const Timeline& timeline, const SegmentInput& input,
                                         const std::vector<RestingOrientation>& orientations,
                                         const Eigen::Vector3d& object_centre, double scale,
                                         std::size_t yaws, double silhouette_area = 0);
@@ -89,7 +86,7 @@ std::vector<SegmentStart> unstable_starts(double scale);
 // segment's T T_frame_from_object at `from_input.frames`. Into a hand segment it is preferred
 // over the segment's own starts where the masks cannot choose (cop::choose_start): it agrees
 // with the neighbour.
-SegmentStart propagated_start(const hit::Bundle& bundle, std::size_t from,
+SegmentStart propagated_start(const Timeline& timeline, std::size_t from,
                               const SegmentInput& from_input,
                               const std::vector<Eigen::Isometry3d>& poses, double scale,
                               std::size_t to, const SegmentInput& to_input, bool at_rest = true);

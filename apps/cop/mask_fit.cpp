@@ -2,9 +2,9 @@
 
 #include <map>
 
+#include "cop/frame_crop.h"
 #include "cop/segment_input.h"
 #include "copvk/optim/row_major.h"
-#include "hit/frame_crop.h"
 
 namespace copvk::cop {
 namespace {
@@ -16,14 +16,14 @@ std::vector<std::array<float, 16>> matrices(const std::vector<Eigen::Isometry3d>
 }
 
 // The starts of one scale (indices into `starts`) that have a mask, fitted into `out`.
-void fit_one_scale(SegmentEnergies& energies, const hit::Bundle& b,
+void fit_one_scale(SegmentEnergies& energies, const Timeline& b,
                    std::span<const FramePoseGuess> starts, const std::vector<std::size_t>& which,
                    int render_size, const MaskFitSettings& settings, std::vector<MaskFit>& out) {
   SegmentFrames frames;
   SegmentStart start;
   std::vector<std::size_t> fitted;
   for (std::size_t k : which) {
-    auto crop = hit::frame_crop(b, starts[k].frame_index, render_size);
+    auto crop = frame_crop(b, starts[k].frame_index, render_size);
     if (!crop) continue;
     fitted.push_back(k);
     frames.T_camera_from_frame.push_back(row_major(Eigen::Isometry3d::Identity()));
@@ -64,14 +64,14 @@ void fit_one_scale(SegmentEnergies& energies, const hit::Bundle& b,
 
 }  // namespace
 
-FramePoseGuess carried(const hit::Bundle& b, const FramePoseGuess& from, std::size_t i) {
+FramePoseGuess carried(const Timeline& b, const FramePoseGuess& from, std::size_t i) {
   FramePoseGuess a = from;
   a.frame_index = i;
   a.T_camera_from_object = at_rest_in_frame(b, from.T_camera_from_object, from.frame_index, i);
   return a;
 }
 
-std::vector<MaskFit> fit_to_masks(SegmentEnergies& energies, const hit::Bundle& b,
+std::vector<MaskFit> fit_to_masks(SegmentEnergies& energies, const Timeline& b,
                                   std::span<const FramePoseGuess> starts, int render_size,
                                   const MaskFitSettings& settings) {
   std::vector<MaskFit> out(starts.size());
@@ -85,7 +85,7 @@ std::vector<MaskFit> fit_to_masks(SegmentEnergies& energies, const hit::Bundle& 
   return out;
 }
 
-std::vector<MaskFit> follow_masks(SegmentEnergies& energies, const hit::Bundle& b,
+std::vector<MaskFit> follow_masks(SegmentEnergies& energies, const Timeline& b,
                                   const FramePoseGuess& from, std::span<const std::size_t> frames,
                                   int render_size, const MaskFitSettings& settings) {
   std::vector<MaskFit> out;

@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "cop/timeline.h"
 #include "copvk/optim/segment_solver.h"
-#include "hit/bundle.h"
 
 namespace copvk::cop {
 
@@ -32,17 +32,17 @@ struct MaskFit {
 
 // `from` moved to frame i: the object where `from` leaves it in the world, or in the camera
 // frame where either frame lacks a camera pose.
-FramePoseGuess carried(const hit::Bundle& bundle, const FramePoseGuess& from, std::size_t i);
+FramePoseGuess carried(const Timeline& timeline, const FramePoseGuess& from, std::size_t i);
 
 // Fits each start at its own frame, all of one scale in one batch (`energies`: the object at
 // `render_size`; its segment set is replaced).
-std::vector<MaskFit> fit_to_masks(SegmentEnergies& energies, const hit::Bundle& bundle,
+std::vector<MaskFit> fit_to_masks(SegmentEnergies& energies, const Timeline& timeline,
                                   std::span<const FramePoseGuess> starts, int render_size,
                                   const MaskFitSettings& settings);
 
 // Follows the object from `from` through `frames` in their order, each frame started where the
 // one before it left the object.
-std::vector<MaskFit> follow_masks(SegmentEnergies& energies, const hit::Bundle& bundle,
+std::vector<MaskFit> follow_masks(SegmentEnergies& energies, const Timeline& timeline,
                                   const FramePoseGuess& from, std::span<const std::size_t> frames,
                                   int render_size, const MaskFitSettings& settings);
 

@@ -2,15 +2,15 @@
 
 #include <cmath>
 
+#include "cop/eigen_pose.h"
+#include "cop/frame_crop.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/row_major.h"
-#include "hit/eigen_pose.h"
-#include "hit/frame_crop.h"
 
 namespace copvk::cop {
 
-HandContacts hand_contacts(const hit::HandTrack& hand, const std::vector<std::size_t>& frames,
+HandContacts hand_contacts(const HandTrack& hand, const std::vector<std::size_t>& frames,
                            const std::vector<Eigen::Isometry3d>& camera_from_hand) {
   HandContacts out;
   out.frames = std::uint32_t(frames.size());
@@ -42,16 +42,16 @@ HandContacts hand_contacts(const hit::HandTrack& hand, const std::vector<std::si
   return out;
 }
 
-std::optional<Eigen::Isometry3d> camera_from_segment_frame(const hit::Bundle& b,
-                                                           const hit::Segment& s, std::size_t i) {
-  if (s.type == hit::SegmentType::Static) {
+std::optional<Eigen::Isometry3d> camera_from_segment_frame(const Timeline& b, const Segment& s,
+                                                           std::size_t i) {
+  if (s.type == SegmentType::Static) {
     const auto& world = b.frames[i].T_world_from_camera;
     if (!world) return std::nullopt;
-    return hit::isometry(*world).inverse();
+    return isometry(*world).inverse();
   }
   const auto it = s.hand ? b.hands.find(*s.hand) : b.hands.end();
   if (it == b.hands.end() || !it->second.T_camera_from_hand[i]) return std::nullopt;
-  return hit::isometry(*it->second.T_camera_from_hand[i]);
+  return isometry(*it->second.T_camera_from_hand[i]);
 }
 
 std::size_t nearest_frame(const std::vector<std::size_t>& frames, std::size_t i) {
@@ -62,15 +62,14 @@ std::size_t nearest_frame(const std::vector<std::size_t>& frames, std::size_t i)
   return best;
 }
 
-Eigen::Isometry3d at_rest_in_frame(const hit::Bundle& b,
-                                   const Eigen::Isometry3d& camera_from_object, std::size_t f,
-                                   std::size_t h) {
+Eigen::Isometry3d at_rest_in_frame(const Timeline& b, const Eigen::Isometry3d& camera_from_object,
+                                   std::size_t f, std::size_t h) {
   const auto &wf = b.frames[f].T_world_from_camera, &wh = b.frames[h].T_world_from_camera;
   if (h == f || !wf || !wh) return camera_from_object;
-  return hit::isometry(*wh).inverse() * hit::isometry(*wf) * camera_from_object;
+  return isometry(*wh).inverse() * isometry(*wf) * camera_from_object;
 }
 
-std::vector<std::size_t> valid_frames(const hit::Bundle& b, const hit::Segment& s) {
+std::vector<std::size_t> valid_frames(const Timeline& b, const Segment& s) {
   std::vector<std::size_t> out;
   for (std::size_t i = s.first_index; i <= s.last_index; ++i)
     if (b.frames[i].object_visible && camera_from_segment_frame(b, s, i)) out.push_back(i);
@@ -88,18 +87,18 @@ std::vector<std::size_t> sample_frames(const std::vector<std::size_t>& valid, st
   return out;
 }
 
-SegmentInput segment_input(const hit::Bundle& b, const hit::Segment& s, std::size_t count,
+SegmentInput segment_input(const Timeline& b, const Segment& s, std::size_t count,
                            int render_size) {
   SegmentInput in;
   const std::vector<std::size_t> valid = valid_frames(b, s);
   if (valid.empty())
     fail_input(
-        b.directory.string() + ": segment " + hit::segment_type_name(s.type) + " " +
+        "timeline " + b.name + ": segment " + segment_type_name(s.type) + " " +
         std::to_string(s.first) + "-" + std::to_string(s.last) +
         " has no frame with the object's mask" +
-        (s.type == hit::SegmentType::Static ? std::string(" and a camera pose") : " and its hand"));
+        (s.type == SegmentType::Static ? std::string(" and a camera pose") : " and its hand"));
   for (std::size_t i : sample_frames(valid, count)) {
-    auto crop = hit::frame_crop(b, i, render_size);
+    auto crop = frame_crop(b, i, render_size);
     if (!crop) continue;  // object_visible and the crop read the same mask
     in.frames.push_back(i);
     in.camera_from_frame.push_back(*camera_from_segment_frame(b, s, i));
@@ -110,7 +109,7 @@ SegmentInput segment_input(const hit::Bundle& b, const hit::Segment& s, std::siz
     in.energies.labels.insert(in.energies.labels.end(), crop->labels.begin(), crop->labels.end());
   }
   in.energies.frames = std::uint32_t(in.frames.size());
-  if (s.type != hit::SegmentType::Static)
+  if (s.type != SegmentType::Static)
     in.energies.hand = hand_contacts(b.hands.at(*s.hand), in.frames, in.camera_from_frame);
   return in;
 }

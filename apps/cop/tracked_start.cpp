@@ -2,23 +2,23 @@
 
 #include <vector>
 
-#include "hit/eigen_pose.h"
+#include "cop/eigen_pose.h"
 
 namespace copvk::cop {
 
-std::optional<SegmentStart> tracked_start(SegmentEnergies& energies, const hit::Bundle& b,
+std::optional<SegmentStart> tracked_start(SegmentEnergies& energies, const Timeline& b,
                                           std::size_t from,
                                           const Eigen::Isometry3d& T_world_from_object,
                                           double scale, std::size_t to, const SegmentInput& to_in,
                                           int render_size, const MaskFitSettings& settings) {
-  const hit::Segment &fs = b.segments[from], &gs = b.segments[to];
+  const Segment &fs = b.segments[from], &gs = b.segments[to];
   const bool forward = from < to;
   const std::size_t edge = forward ? fs.last_index : fs.first_index;
   const std::size_t grasp_edge = forward ? gs.first_index : gs.last_index;
   const auto& world_from_camera = b.frames[edge].T_world_from_camera;
   if (!world_from_camera || to_in.frames.empty() || edge == grasp_edge) return std::nullopt;
-  const FramePoseGuess at_rest{
-      edge, hit::isometry(*world_from_camera).inverse() * T_world_from_object, scale};
+  const FramePoseGuess at_rest{edge, isometry(*world_from_camera).inverse() * T_world_from_object,
+                               scale};
   std::vector<std::size_t> frames;
   for (std::size_t i = edge; i != grasp_edge;) {
     i = forward ? i + 1 : i - 1;

@@ -11,8 +11,8 @@
 
 #include "cop/mask_fit.h"
 #include "cop/segment_input.h"
+#include "cop/timeline.h"
 #include "copvk/optim/segment_solver.h"
-#include "hit/bundle.h"
 
 namespace copvk::cop {
 
@@ -22,7 +22,7 @@ namespace copvk::cop {
 // grasp's edge becomes T_hand_from_object there (or, where the hand is not seen there, at the
 // grasp's sampled frame nearest it, through the world). None where the static segment's edge
 // frame has no camera pose.
-std::optional<SegmentStart> tracked_start(SegmentEnergies& energies, const hit::Bundle& bundle,
+std::optional<SegmentStart> tracked_start(SegmentEnergies& energies, const Timeline& timeline,
                                           std::size_t from,
                                           const Eigen::Isometry3d& T_world_from_object,
                                           double scale, std::size_t to, const SegmentInput& to_in,

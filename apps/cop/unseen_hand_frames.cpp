@@ -3,8 +3,8 @@
 #include <map>
 #include <optional>
 
+#include "cop/eigen_pose.h"
 #include "cop/segment_input.h"
-#include "hit/eigen_pose.h"
 
 namespace copvk::cop {
 namespace {
@@ -16,7 +16,7 @@ struct Run {
   std::optional<FramePoseGuess> left, right;
 };
 
-std::size_t earliest_segment(const hit::Bundle& b, std::size_t i) {
+std::size_t earliest_segment(const Timeline& b, std::size_t i) {
   for (std::size_t s = 0; s < b.segments.size(); ++s)
     if (b.segments[s].first_index <= i && i <= b.segments[s].last_index) return s;
   return 0;
@@ -24,14 +24,14 @@ std::size_t earliest_segment(const hit::Bundle& b, std::size_t i) {
 
 }  // namespace
 
-std::vector<std::size_t> unseen_hand_frames(const hit::Bundle& b) {
+std::vector<std::size_t> unseen_hand_frames(const Timeline& b) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < b.frames.size(); ++i) {
     bool unseen = false, posed = false;
-    for (const hit::Segment& s : b.segments) {
+    for (const Segment& s : b.segments) {
       if (i < s.first_index || i > s.last_index) continue;
       const bool has_frame =
-          s.type == hit::SegmentType::Static || camera_from_segment_frame(b, s, i).has_value();
+          s.type == SegmentType::Static || camera_from_segment_frame(b, s, i).has_value();
       (has_frame ? posed : unseen) = true;
     }
     if (unseen && !posed) out.push_back(i);
@@ -39,18 +39,18 @@ std::vector<std::size_t> unseen_hand_frames(const hit::Bundle& b) {
   return out;
 }
 
-std::vector<TrackedFrame> track_unseen_hand_frames(SegmentEnergies& energies, const hit::Bundle& b,
-                                                   const std::vector<results::PoseSample>& samples,
+std::vector<TrackedFrame> track_unseen_hand_frames(SegmentEnergies& energies, const Timeline& b,
+                                                   const std::vector<PoseSample>& samples,
                                                    int render_size,
                                                    const MaskFitSettings& settings) {
   const std::vector<std::size_t> unseen = unseen_hand_frames(b);
   if (unseen.empty()) return {};
-  std::map<std::int64_t, results::FramePose> by_number;
-  for (results::FramePose& p : results::complete_poses(b, samples)) by_number[p.frame] = p;
+  std::map<std::int64_t, FramePose> by_number;
+  for (FramePose& p : complete_poses(b, samples)) by_number[p.frame] = p;
   const auto posed = [&](std::size_t i) -> std::optional<FramePoseGuess> {
     const auto it = by_number.find(b.frames[i].number);
     if (it == by_number.end()) return std::nullopt;
-    return FramePoseGuess{i, hit::isometry(it->second.T_camera_from_object), it->second.scale};
+    return FramePoseGuess{i, isometry(it->second.T_camera_from_object), it->second.scale};
   };
 
   std::vector<Run> runs;

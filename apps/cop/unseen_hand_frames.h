@@ -9,15 +9,15 @@
 #include <cstddef>
 #include <vector>
 
+#include "cop/frame_poses.h"
 #include "cop/mask_fit.h"
-#include "hit/bundle.h"
-#include "results/poses_file.h"
+#include "cop/timeline.h"
 
 namespace copvk::cop {
 
 // Frames that lie only in hand segments whose hand is not seen there, increasing. Frames a
 // static segment shares, or a hand segment whose hand is seen there, are not among them.
-std::vector<std::size_t> unseen_hand_frames(const hit::Bundle& bundle);
+std::vector<std::size_t> unseen_hand_frames(const Timeline& timeline);
 
 struct TrackedFrame {
   std::size_t segment = 0;  // the earliest segment holding the frame
@@ -27,11 +27,11 @@ struct TrackedFrame {
 // Fits every unseen-hand frame with an object mask. A run of such frames is fitted from both
 // ends inwards, each frame started where its neighbour's pose leaves the object (mask_fit.h);
 // the frames of one round go to the GPU together. `samples` give the poses of the frames
-// outside the runs (results::complete_poses). Frames without a mask carry their neighbour's
+// outside the runs (complete_poses). Frames without a mask carry their neighbour's
 // pose on but are not returned.
 std::vector<TrackedFrame> track_unseen_hand_frames(SegmentEnergies& energies,
-                                                   const hit::Bundle& bundle,
-                                                   const std::vector<results::PoseSample>& samples,
+                                                   const Timeline& timeline,
+                                                   const std::vector<PoseSample>& samples,
                                                    int render_size,
                                                    const MaskFitSettings& settings);
 

@@ -28,7 +28,7 @@ add_executable(copvk
   solver_options.cpp
   cmd_priors.cpp
   cmd_hitbench.cpp)
-target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop copvk::hitbench CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop copvk::outputs copvk::hitbench CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE
   COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj"
   COPVK_DEFAULT_PRIORS="${PROJECT_SOURCE_DIR}/assets/priors/epic_synth_priors.json"

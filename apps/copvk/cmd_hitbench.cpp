@@ -8,16 +8,17 @@
 #include "bench_timing.h"
 #include "commands.h"
 #include "cop/cop_run.h"
-#include "cop/grasp_priors_file.h"
-#include "cop/run_outputs.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
 #include "eval/run_metrics.h"
+#include "hit/grasp_priors_file.h"
+#include "hit/timeline.h"
 #include "hitbench/bench_report.h"
 #include "hitbench/bench_set.h"
 #include "interrupt.h"
 #include "io/atomic_file.h"
 #include "io/umetrack_io.h"
+#include "outputs/run_outputs.h"
 #include "results/poses_file.h"
 #include "results/run_files.h"
 #include "solver_options.h"
@@ -116,7 +117,7 @@ void add_hitbench_command(CLI::App& app) {
     std::optional<cop::GraspPriors> priors;
     const std::string priors_file =
         a->priors == "default" ? (set.objects ? COPVK_DEFAULT_PRIORS : "") : a->priors;
-    if (!priors_file.empty()) priors = cop::read_grasp_priors(priors_file);
+    if (!priors_file.empty()) priors = hit::read_grasp_priors(priors_file);
     const fs::path out = a->out;
     if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
       fail_input(out.string() + ": exists and is not an empty directory");
@@ -141,14 +142,15 @@ void add_hitbench_command(CLI::App& app) {
       for (std::size_t i = 0; i < hits.size(); ++i) {
         const auto start = std::chrono::steady_clock::now();
         const hit::Bundle bundle = hit::load_bundle(hits[i].bundle);
-        const auto run = cop::run_cop(context, bundle, settings,
+        const cop::Timeline timeline = hit::timeline(bundle);
+        const auto run = cop::run_cop(context, timeline, settings,
                                       [](const cop::CopProgress&) { stop_if_interrupted(); });
-        const auto poses = results::complete_poses(bundle, cop::pose_samples(run));
+        const auto poses = cop::complete_poses(timeline, cop::pose_samples(run));
         const fs::path dir = out / "runs" / r.method / hits[i].name;
         fs::create_directories(dir);
         results::write_poses_json(dir / "poses.json", poses,
                                   {bundle.name, hit::bundle_sha256(bundle)});
-        const auto reports = cop::segment_reports(bundle, run);
+        const auto reports = outputs::segment_reports(bundle, run);
         results::write_segments_json(dir / "segments.json", reports);
         results::write_done(dir);
         for (std::size_t s = 0; s < run.segments.size(); ++s)

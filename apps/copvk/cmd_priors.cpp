@@ -5,13 +5,13 @@
 
 #include "bundle_options.h"
 #include "commands.h"
-#include "cop/grasp_priors_file.h"
+#include "cop/eigen_pose.h"
 #include "cop/segment_input.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/grasp_priors.h"
 #include "copvk/optim/palm_frame.h"
 #include "hit/bundle.h"
-#include "hit/eigen_pose.h"
+#include "hit/grasp_priors_file.h"
 #include "interrupt.h"
 
 namespace copvk::cli {
@@ -43,11 +43,11 @@ std::map<std::string, std::vector<ObjectInHand>> stable_grasp_samples(const hit:
                                ? gt.T_world_from_camera[i]
                                : b.frames[i].T_world_from_camera;
       const Eigen::Isometry3d world_camera =
-          camera ? hit::isometry(*camera) : Eigen::Isometry3d::Identity();
-      Eigen::Isometry3d hand_object = hit::isometry(*camera_hand).inverse() *
-                                      world_camera.inverse() * hit::isometry(*world_object);
+          camera ? cop::isometry(*camera) : Eigen::Isometry3d::Identity();
+      Eigen::Isometry3d hand_object = cop::isometry(*camera_hand).inverse() *
+                                      world_camera.inverse() * cop::isometry(*world_object);
       if (palm) {
-        const HandContacts h = cop::hand_contacts(hand, {i}, {hit::isometry(*camera_hand)});
+        const HandContacts h = cop::hand_contacts(hand, {i}, {cop::isometry(*camera_hand)});
         const auto hand_palm =
             palm_frame(h.positions, h.normals, h.region_offsets, h.fingertip_regions);
         if (!hand_palm) continue;
@@ -126,7 +126,7 @@ void add_priors_command(CLI::App& app) {
                 << sizes(set.poses) << ")\n";
       priors.sets.push_back(std::move(set));
     }
-    cop::write_grasp_priors(*output, priors);
+    hit::write_grasp_priors(*output, priors);
     std::cout << "wrote " << *output << ": " << priors.sets.size() << " (category, hand) groups\n";
   });
 }

@@ -6,12 +6,13 @@
 #include "bundle_options.h"
 #include "commands.h"
 #include "cop/cop_run.h"
-#include "cop/grasp_priors_file.h"
-#include "cop/run_outputs.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
 #include "hit/bundle.h"
+#include "hit/grasp_priors_file.h"
+#include "hit/timeline.h"
 #include "interrupt.h"
+#include "outputs/run_outputs.h"
 #include "results/poses_file.h"
 #include "results/progress.h"
 #include "results/run_files.h"
@@ -58,7 +59,7 @@ void add_run_command(CLI::App& app) {
     // '' asks for the SO(3) spread; the shipped file may be missing from an installed copvk.
     std::optional<cop::GraspPriors> priors;
     if (!a->priors.empty() && (a->priors != COPVK_DEFAULT_PRIORS || fs::exists(a->priors)))
-      priors = cop::read_grasp_priors(a->priors);
+      priors = hit::read_grasp_priors(a->priors);
     settings.priors = priors ? &*priors : nullptr;
 
     ContextOptions context_options;
@@ -66,18 +67,19 @@ void add_run_command(CLI::App& app) {
     const Context context(context_options);
     results::RunOutput output(a->out);
     const fs::path& out = output.dir();
-    const auto result = cop::run_cop(context, bundle, settings, [&](const cop::CopProgress& p) {
+    const cop::Timeline timeline = hit::timeline(bundle);
+    const auto result = cop::run_cop(context, timeline, settings, [&](const cop::CopProgress& p) {
       stop_if_interrupted();
       progress.update({"step", p.visit, p.visits,
                        hit::segment_type_name(bundle.segments[p.segment].type), std::size_t(p.step),
                        std::size_t(p.steps), p.starts, p.best_total});
     });
     const double solve_s = seconds_since(start);
-    const auto poses = results::complete_poses(bundle, cop::pose_samples(result));
+    const auto poses = cop::complete_poses(timeline, cop::pose_samples(result));
     results::write_poses_json(out / "poses.json", poses, {bundle.name, bundle_sha256});
-    results::write_segments_json(out / "segments.json", cop::segment_reports(bundle, result));
-    cop::write_overlays(context, bundle, poses, out / "overlays", stop_if_interrupted);
-    cop::write_scene(bundle, poses, out / "scene.glb");
+    results::write_segments_json(out / "segments.json", outputs::segment_reports(bundle, result));
+    outputs::write_overlays(context, bundle, poses, out / "overlays", stop_if_interrupted);
+    outputs::write_scene(bundle, poses, out / "scene.glb");
 
     results::RunInfo info;
     info.version = COPVK_VERSION;

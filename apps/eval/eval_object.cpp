@@ -1,7 +1,7 @@
 #include "eval/eval_object.h"
 
+#include "cop/eigen_pose.h"
 #include "copvk/optim/pose_metrics.h"
-#include "hit/eigen_pose.h"
 #include "hit/object_mesh.h"
 
 namespace copvk::eval {
@@ -21,7 +21,7 @@ EvalObject eval_object(const hit::Bundle& bundle) {
   o.diameter_m = o.diameter_from_bundle ? *bundle.object.diameter * unit : diameter(o.points);
   std::vector<Eigen::Isometry3d> discrete;
   for (const hit::Matrix4& m : bundle.object.symmetry.discrete) {
-    Eigen::Isometry3d s = hit::isometry(m);
+    Eigen::Isometry3d s = cop::isometry(m);
     s.translation() *= unit;
     discrete.push_back(s);
   }

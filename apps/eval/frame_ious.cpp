@@ -4,7 +4,7 @@
 
 #include "copvk/engine/silhouette_renderer.h"
 #include "copvk/optim/pose_metrics.h"
-#include "hit/frame_crop.h"
+#include "hit/timeline.h"
 
 namespace copvk::eval {
 namespace {
@@ -21,7 +21,7 @@ struct CropTarget {
 
 std::vector<std::optional<double>> frame_ious(const Context& context, const hit::Bundle& bundle,
                                               const EvalObject& object,
-                                              const std::vector<const results::FramePose*>& poses,
+                                              const std::vector<const cop::FramePose*>& poses,
                                               int render_size) {
   const std::vector<float> vertices(object.vertices.begin(), object.vertices.end());
   RenderSettings settings;

@@ -15,7 +15,7 @@ namespace copvk::eval {
 // pixels ignored. Nullopt where there is no pose or the object mask is empty.
 std::vector<std::optional<double>> frame_ious(const Context& context, const hit::Bundle& bundle,
                                               const EvalObject& object,
-                                              const std::vector<const results::FramePose*>& poses,
+                                              const std::vector<const cop::FramePose*>& poses,
                                               int render_size = 256);
 
 }  // namespace copvk::eval

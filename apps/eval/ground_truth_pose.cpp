@@ -1,7 +1,7 @@
 #include "eval/ground_truth_pose.h"
 
+#include "cop/eigen_pose.h"
 #include "copvk/optim/pose_metrics.h"
-#include "hit/eigen_pose.h"
 
 namespace copvk::eval {
 
@@ -14,8 +14,8 @@ std::optional<Eigen::Isometry3d> ground_truth_camera_from_object(const hit::Bund
   const auto& camera =
       !gt_cameras.empty() && gt_cameras[i] ? gt_cameras[i] : b.frames[i].T_world_from_camera;
   const Eigen::Isometry3d world_from_camera =
-      camera ? hit::isometry(*camera) : Eigen::Isometry3d::Identity();
-  return world_from_camera.inverse() * hit::isometry(*world_object);
+      camera ? cop::isometry(*camera) : Eigen::Isometry3d::Identity();
+  return world_from_camera.inverse() * cop::isometry(*world_object);
 }
 
 std::optional<double> mean_add_m(const hit::Bundle& bundle, const EvalObject& object,

@@ -2,12 +2,12 @@
 
 #include <map>
 
+#include "cop/eigen_pose.h"
 #include "copvk/optim/contact_metrics.h"
 #include "copvk/optim/pose_metrics.h"
 #include "eval/eval_object.h"
 #include "eval/frame_ious.h"
 #include "eval/ground_truth_pose.h"
-#include "hit/eigen_pose.h"
 #include "hit/grasp_timeline.h"
 
 namespace copvk::eval {
@@ -24,8 +24,8 @@ std::optional<double> mean(const std::vector<T>& values) {
 // The hand's vertices of frame i in the predicted object's unscaled frame, and the contact
 // threshold there.
 ContactSet predicted_contacts(const MeshDistance& surface, const hit::HandTrack& hand,
-                              std::size_t i, const results::FramePose& pose) {
-  const Eigen::Isometry3d object_from_camera = hit::isometry(pose.T_camera_from_object).inverse();
+                              std::size_t i, const cop::FramePose& pose) {
+  const Eigen::Isometry3d object_from_camera = cop::isometry(pose.T_camera_from_object).inverse();
   std::vector<double> in_object(hand.vertex_count * 3);
   for (std::size_t v = 0; v < hand.vertex_count; ++v) {
     const float* p = &hand.vertices[(i * hand.vertex_count + v) * 3];
@@ -45,7 +45,7 @@ bool has_ground_truth_hands(const hit::Bundle& b) {
 }  // namespace
 
 RunMetrics evaluate_run(const Context& context, const hit::Bundle& bundle,
-                        const std::vector<results::FramePose>& poses) {
+                        const std::vector<cop::FramePose>& poses) {
   const EvalObject object = eval_object(bundle);
   RunMetrics run;
   run.name = bundle.name;
@@ -56,8 +56,8 @@ RunMetrics evaluate_run(const Context& context, const hit::Bundle& bundle,
 
   std::map<std::int64_t, std::size_t> index_of;
   for (std::size_t i = 0; i < bundle.frames.size(); ++i) index_of[bundle.frames[i].number] = i;
-  std::vector<const results::FramePose*> pose_at(bundle.frames.size(), nullptr);
-  for (const results::FramePose& p : poses) pose_at.at(index_of.at(p.frame)) = &p;
+  std::vector<const cop::FramePose*> pose_at(bundle.frames.size(), nullptr);
+  for (const cop::FramePose& p : poses) pose_at.at(index_of.at(p.frame)) = &p;
 
   const std::vector<std::optional<double>> ious = frame_ious(context, bundle, object, pose_at);
   const MeshDistance surface(object.vertices, object.faces);
@@ -79,11 +79,11 @@ RunMetrics evaluate_run(const Context& context, const hit::Bundle& bundle,
     if (seg.hand && bundle.hands.count(*seg.hand)) hand = &bundle.hands.at(*seg.hand);
     const auto truth_sets = seg.hand ? truth_contacts.find(*seg.hand) : truth_contacts.end();
     for (std::size_t i = seg.first_index; i <= seg.last_index; ++i) {
-      const results::FramePose* p = pose_at[i];
+      const cop::FramePose* p = pose_at[i];
       if (!p || p->segment != si) continue;
       ++m.frames;
       if (const auto gt = ground_truth_camera_from_object(bundle, i)) {
-        const Eigen::Isometry3d pred = hit::isometry(p->T_camera_from_object);
+        const Eigen::Isometry3d pred = cop::isometry(p->T_camera_from_object);
         const PoseError e = pose_error(*gt, pred, p->scale, object.points, object.symmetries);
         add.push_back(e.add);
         rotation.push_back(e.rotation_deg);

@@ -47,6 +47,6 @@ struct RunMetrics {
 
 // `poses`: read_poses_json's records for `bundle`. Renders on `context` for the IoU.
 RunMetrics evaluate_run(const Context& context, const hit::Bundle& bundle,
-                        const std::vector<results::FramePose>& poses);
+                        const std::vector<cop::FramePose>& poses);
 
 }  // namespace copvk::eval

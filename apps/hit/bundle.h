@@ -10,17 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "cop/timeline.h"
+
 namespace copvk::hit {
 
-using Matrix4 = std::array<double, 16>;  // row-major
-
-enum class SegmentType { Static, Unstable, Stable };
-const char* segment_type_name(SegmentType type);
-
-struct Camera {
-  int width = 0, height = 0;
-  double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels, OpenCV convention
-};
+// The timeline's types, which COP's in-memory input (cop/timeline.h) shares.
+using cop::Camera;
+using cop::HandTopology;
+using cop::HandTrack;
+using cop::Matrix4;
+using cop::Segment;
+using cop::segment_type_name;
+using cop::SegmentType;
 
 // BOP models_info.json symmetries, in the mesh's own units.
 struct Symmetry {
@@ -42,20 +43,6 @@ struct ObjectInfo {
   std::optional<std::array<double, 3>> up;
 };
 
-struct HandTopology {
-  std::vector<std::array<std::uint32_t, 3>> faces;
-  std::vector<std::vector<std::uint32_t>> contact_regions;  // fingertips first
-  std::uint32_t fingertip_regions = 5;
-};
-
-struct HandTrack {
-  HandTopology topology;
-  std::size_t vertex_count = 0;  // V
-  std::vector<float> vertices;   // F x V x 3, camera frame, metres
-  // F: nullopt where the hand was not detected (a NaN row in the file).
-  std::vector<std::optional<Matrix4>> T_camera_from_hand;
-};
-
 struct Frame {
   std::int64_t number = 0;  // source frame number
   std::optional<std::filesystem::path> image;
@@ -64,13 +51,6 @@ struct Frame {
   std::optional<Matrix4> T_world_from_camera;
   Camera camera;                // the bundle's, or this frame's override
   bool object_visible = false;  // the object mask has a non-zero pixel
-};
-
-struct Segment {
-  SegmentType type = SegmentType::Static;
-  std::int64_t first = 0, last = 0;             // source frame numbers, inclusive
-  std::optional<std::string> hand;              // "left" or "right" for hand segments
-  std::size_t first_index = 0, last_index = 0;  // into Bundle::frames
 };
 
 // The exact hand of one side, where the bundle has it (generated data, datasets with 3D hands).

@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
-#include "hit/eigen_pose.h"
+#include "cop/eigen_pose.h"
 #include "io/triangle_mesh.h"
 
 namespace copvk::hit {
@@ -26,7 +26,7 @@ std::optional<std::vector<double>> hand_in_object(const Bundle& b, const GroundT
                        ? gt.T_world_from_camera[t]
                        : b.frames[t].T_world_from_camera;
   if (!wo || !wc) return std::nullopt;
-  const Eigen::Isometry3d object_from_camera = isometry(*wo).inverse() * isometry(*wc);
+  const Eigen::Isometry3d object_from_camera = cop::isometry(*wo).inverse() * cop::isometry(*wc);
   const std::size_t per_frame = hand.vertex_count * 3;
   std::vector<double> out(per_frame);
   for (std::size_t i = 0; i < per_frame; i += 3) {

@@ -18,18 +18,6 @@ namespace copvk::hit {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const char* segment_type_name(SegmentType type) {
-  switch (type) {
-    case SegmentType::Static:
-      return "static";
-    case SegmentType::Unstable:
-      return "unstable";
-    case SegmentType::Stable:
-      return "stable";
-  }
-  return "?";
-}
-
 std::array<double, 3> world_up_or_z(const Bundle& bundle) {
   return bundle.world_up.value_or(std::array<double, 3>{0, 0, 1});
 }

@@ -3,9 +3,9 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "cop/eigen_pose.h"
 #include "copvk/optim/mesh_distance.h"
 #include "copvk/optim/umetrack_hand.h"
-#include "hit/eigen_pose.h"
 
 namespace copvk::hot3d {
 
@@ -31,7 +31,7 @@ std::map<std::string, std::vector<ContactSet>> hand_contacts(
         sets.emplace_back();
         continue;
       }
-      const Eigen::Isometry3d object_from_world = hit::isometry(T_world_from_object[t]).inverse();
+      const Eigen::Isometry3d object_from_world = cop::isometry(T_world_from_object[t]).inverse();
       std::vector<double> in_object = hands[t][s]->vertices;
       for (std::size_t i = 0; i < in_object.size(); i += 3) {
         const Eigen::Vector3d p =

@@ -5,8 +5,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "cop/eigen_pose.h"
 #include "copvk/engine/error.h"
-#include "hit/eigen_pose.h"
 #include "hit/grasp_timeline.h"
 #include "hit/hand_topology.h"
 #include "hot3d/hand_contacts.h"
@@ -25,8 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-using hit::isometry;
-using hit::matrix4;
+using cop::isometry;
+using cop::matrix4;
 using synth::Pose;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

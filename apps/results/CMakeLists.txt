@@ -2,7 +2,6 @@
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json CONFIG REQUIRED)
 add_library(copvk_results STATIC
-  rigid.cpp
   poses_file.cpp
   read_poses.cpp
   overlay.cpp

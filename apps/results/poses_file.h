@@ -1,44 +1,15 @@
 #pragma once
-// poses.json (docs/format.md, "Outputs"): the object's pose in every frame of the timeline,
-// from the optimised frames and interpolated between them.
+// poses.json (docs/format.md, "Outputs"): the object's pose in every frame of the timeline
+// (cop/frame_poses.h).
 #include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "hit/bundle.h"
+#include "cop/frame_poses.h"
 
 namespace copvk::results {
-
-// The pose the optimiser found in one of its frames.
-struct PoseSample {
-  std::size_t frame_index = 0;  // into Bundle::frames
-  std::size_t segment = 0;      // into Bundle::segments
-  hit::Matrix4 T_camera_from_object{};
-  double scale = 1;
-  bool mask_only = false;  // fitted to the object mask alone: the segment's hand is not seen
-};
-
-struct FramePose {
-  std::int64_t frame = 0;
-  std::size_t segment = 0;
-  bool optimised = false;
-  bool mask_only = false;  // optimised to the object mask alone (PoseSample::mask_only)
-  hit::Matrix4 T_world_from_object{}, T_camera_from_object{};
-  std::optional<hit::Matrix4> T_hand_from_object;  // hand segments where the hand is seen
-  double scale = 1;
-};
-
-// One record per frame of the bundle's segments, in frame order. A frame two segments share
-// belongs to the one with a sample there, else to the earlier. Between two samples of a segment
-// the pose is interpolated (slerp and lerp; scale linearly) in the hand frame where the hand is
-// seen in the frame and both samples, else in the world frame where all three have camera
-// poses, else in the camera frame; before the first and after the last sample it is held.
-// Where a frame has no T_world_from_camera its camera frame stands for the world frame. Throws
-// copvk::Error when a segment has no sample.
-std::vector<FramePose> complete_poses(const hit::Bundle& bundle,
-                                      const std::vector<PoseSample>& samples);
 
 // The bundle poses were made from: its name and hit::bundle_sha256.
 struct MadeFrom {
@@ -48,7 +19,7 @@ struct MadeFrom {
 // {"copvk_poses": 1.1, "bundle": {"name", "sha256"}, "frames": [{"frame", "segment",
 // "optimised", "mask_only", "T_world_from_object", "T_camera_from_object",
 // "T_hand_from_object" (or null), "scale"}]}, written atomically.
-void write_poses_json(const std::filesystem::path& file, const std::vector<FramePose>& poses,
+void write_poses_json(const std::filesystem::path& file, const std::vector<cop::FramePose>& poses,
                       const MadeFrom& made_from);
 
 }  // namespace copvk::results

@@ -40,9 +40,10 @@ void check_made_from(const json& doc, const std::filesystem::path& file, const h
 
 }  // namespace
 
-std::vector<FramePose> read_poses_json(const std::filesystem::path& file, const hit::Bundle& bundle,
-                                       const std::string& bundle_sha256,
-                                       std::vector<std::string>& warnings) {
+std::vector<cop::FramePose> read_poses_json(const std::filesystem::path& file,
+                                            const hit::Bundle& bundle,
+                                            const std::string& bundle_sha256,
+                                            std::vector<std::string>& warnings) {
   const json doc = hit::read_json_file(file, "poses file");
   hit::Problems problems;
   hit::JsonFields f(problems, file);
@@ -65,7 +66,7 @@ std::vector<FramePose> read_poses_json(const std::filesystem::path& file, const 
 
   std::map<std::int64_t, std::size_t> index_of;  // source frame number -> bundle frame index
   for (std::size_t i = 0; i < bundle.frames.size(); ++i) index_of[bundle.frames[i].number] = i;
-  std::vector<std::optional<FramePose>> by_index(bundle.frames.size());
+  std::vector<std::optional<cop::FramePose>> by_index(bundle.frames.size());
   for (std::size_t r = 0; r < frames->size(); ++r) {
     const std::string at = hit::index_path("frames", r);
     const json& rec = (*frames)[r];
@@ -73,7 +74,7 @@ std::vector<FramePose> read_poses_json(const std::filesystem::path& file, const 
       f.problem(at, "expected a frame record object, got " + hit::describe(rec));
       continue;
     }
-    FramePose p;
+    cop::FramePose p;
     const auto number = f.integer(rec, "frame", at);
     const auto segment = f.integer(rec, "segment", at);
     const auto scale = f.number(rec, "scale", at);
@@ -133,7 +134,7 @@ std::vector<FramePose> read_poses_json(const std::filesystem::path& file, const 
       }
   }
   problems.throw_if_any(title);
-  std::vector<FramePose> out;
+  std::vector<cop::FramePose> out;
   for (auto& p : by_index)
     if (p) out.push_back(*p);
   return out;

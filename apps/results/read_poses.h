@@ -16,8 +16,9 @@ namespace copvk::results {
 // bundle lacks or that lies outside its record's segment, a duplicate, a frame of a segment
 // with no record, and poses made from another bundle than the one of `bundle_sha256`
 // (hit::bundle_sha256). A file without "bundle" (from a copvk before 1.1) adds a warning.
-std::vector<FramePose> read_poses_json(const std::filesystem::path& file, const hit::Bundle& bundle,
-                                       const std::string& bundle_sha256,
-                                       std::vector<std::string>& warnings);
+std::vector<cop::FramePose> read_poses_json(const std::filesystem::path& file,
+                                            const hit::Bundle& bundle,
+                                            const std::string& bundle_sha256,
+                                            std::vector<std::string>& warnings);
 
 }  // namespace copvk::results

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <memory>
 
+#include "cop/eigen_pose.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/palm_frame.h"
-#include "hit/eigen_pose.h"
 
 namespace copvk::synth {
 namespace {
@@ -97,7 +97,7 @@ HandRig::HandRig(HandSide side, const UmeTrackModel& m) : side_(side), name_("um
   const HandRig copvk_rig(side);
   const Eigen::Isometry3d rig_from_model =
       palm_of(copvk_rig.pose(copvk_rig.closure_pose({}))) * palm_of(pose(open_)).inverse();
-  const std::array<double, 16> T = hit::matrix4(rig_from_model);
+  const std::array<double, 16> T = cop::matrix4(rig_from_model);
   vertices_ = [model, right, T](std::span<const double> angles) {
     return pose_umetrack(*model, angles, T, right);
   };

@@ -4,14 +4,14 @@
 #include <Eigen/Geometry>
 #include <cstddef>
 
+#include "cop/eigen_pose.h"
 #include "hit/bundle.h"
-#include "hit/eigen_pose.h"
 
 namespace copvk::test {
 
 inline Eigen::Isometry3d truth_in_camera(const hit::Bundle& b, std::size_t i) {
-  return hit::isometry(*b.ground_truth->T_world_from_camera[i]).inverse() *
-         hit::isometry(*b.ground_truth->T_world_from_object[i]);
+  return cop::isometry(*b.ground_truth->T_world_from_camera[i]).inverse() *
+         cop::isometry(*b.ground_truth->T_world_from_object[i]);
 }
 
 }  // namespace copvk::test

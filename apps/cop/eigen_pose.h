@@ -1,10 +1,10 @@
 #pragma once
-// A bundle's row-major 4x4 rigid transforms as Eigen isometries and back.
+// A timeline's row-major 4x4 rigid transforms as Eigen isometries and back.
 #include <Eigen/Geometry>
 
-#include "hit/bundle.h"
+#include "cop/timeline.h"
 
-namespace copvk::hit {
+namespace copvk::cop {
 
 inline Eigen::Isometry3d isometry(const Matrix4& m) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
@@ -20,4 +20,4 @@ inline Matrix4 matrix4(const Eigen::Isometry3d& m) {
   return out;
 }
 
-}  // namespace copvk::hit
+}  // namespace copvk::cop

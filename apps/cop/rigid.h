@@ -1,10 +1,8 @@
 #pragma once
-// Rigid transforms as row-major 4x4 arrays (hit::Matrix4): products, inverses, interpolation.
-#include "hit/bundle.h"
+// Rigid transforms as row-major 4x4 arrays (cop::Matrix4): products, inverses, interpolation.
+#include "cop/timeline.h"
 
-namespace copvk::results {
-
-using hit::Matrix4;
+namespace copvk::cop {
 
 Matrix4 identity4();
 Matrix4 multiply(const Matrix4& a, const Matrix4& b);
@@ -14,4 +12,4 @@ Matrix4 inverse_rigid(const Matrix4& m);
 // translations linearly.
 Matrix4 interpolate_rigid(const Matrix4& a, const Matrix4& b, double w);
 
-}  // namespace copvk::results
+}  // namespace copvk::cop

@@ -1,18 +1,18 @@
-#include "cop/run_outputs.h"
+#include "outputs/run_outputs.h"
 
 #include <map>
 #include <optional>
 
+#include "cop/eigen_pose.h"
 #include "copvk/engine/depth_rasterizer.h"
 #include "eval/eval_object.h"
 #include "eval/ground_truth_pose.h"
-#include "hit/eigen_pose.h"
 #include "hit/object_mesh.h"
 #include "io/image_io.h"
 #include "results/overlay.h"
 #include "results/scene_glb.h"
 
-namespace copvk::cop {
+namespace copvk::outputs {
 namespace {
 
 constexpr double kFramesPerSecond = 30;
@@ -31,29 +31,14 @@ std::map<std::int64_t, std::size_t> frame_indices(const hit::Bundle& b) {
 
 }  // namespace
 
-std::vector<results::PoseSample> pose_samples(const CopResult& r) {
-  std::vector<results::PoseSample> out;
-  for (std::size_t si = 0; si < r.segments.size(); ++si) {
-    const SolvedSegment& s = r.segments[si];
-    const SolvedStart& best = s.starts[s.chosen];
-    for (std::size_t t = 0; t < s.input.frames.size(); ++t)
-      out.push_back({s.input.frames[t], si,
-                     hit::matrix4(s.input.camera_from_frame[t] * best.poses[t]), best.scale});
-  }
-  for (const TrackedFrame& f : r.unseen_hand)
-    out.push_back({f.fit.pose.frame_index, f.segment, hit::matrix4(f.fit.pose.T_camera_from_object),
-                   f.fit.pose.scale, true});
-  return out;
-}
-
-std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const CopResult& r) {
+std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const cop::CopResult& r) {
   std::vector<results::SegmentReport> out;
   std::optional<eval::EvalObject> truth_object;
   if (b.ground_truth && !b.ground_truth->T_world_from_object.empty())
     truth_object = eval::eval_object(b);
   for (std::size_t si = 0; si < r.segments.size(); ++si) {
     const hit::Segment& seg = b.segments[si];
-    const SolvedSegment& s = r.segments[si];
+    const cop::SolvedSegment& s = r.segments[si];
     results::SegmentReport rep;
     rep.type = hit::segment_type_name(seg.type);
     rep.first = seg.first;
@@ -78,7 +63,7 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
     }
     rep.chosen = s.chosen;
     for (const Eigen::Isometry3d& d : s.starts[s.chosen].hand_corrections)
-      rep.hand_corrections.push_back(hit::matrix4(d));
+      rep.hand_corrections.push_back(cop::matrix4(d));
     rep.reason = s.reason;
     out.push_back(rep);
   }
@@ -86,7 +71,7 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
 }
 
 void write_overlays(const Context& context, const hit::Bundle& b,
-                    const std::vector<results::FramePose>& poses,
+                    const std::vector<cop::FramePose>& poses,
                     const std::filesystem::path& directory, const std::function<void()>& poll) {
   const io::TriangleMesh object_mesh = hit::object_mesh_metres(b);
   const std::vector<float>& object = object_mesh.vertices;
@@ -95,7 +80,7 @@ void write_overlays(const Context& context, const hit::Bundle& b,
   std::map<std::pair<int, int>, std::unique_ptr<DepthRasterizer>> rasterizers;
   std::map<std::string, std::vector<std::uint32_t>> hand_faces;
   for (const auto& [side, hand] : b.hands) hand_faces[side] = flat_faces(hand.topology);
-  for (const results::FramePose& p : poses) {
+  for (const cop::FramePose& p : poses) {
     if (poll) poll();
     const std::size_t i = index.at(p.frame);
     const hit::Frame& fr = b.frames[i];
@@ -103,7 +88,7 @@ void write_overlays(const Context& context, const hit::Bundle& b,
     auto& raster = rasterizers[{w, h}];
     if (!raster) raster = std::make_unique<DepthRasterizer>(context, w, h);
     // The object posed in the camera frame, then every hand seen in this frame.
-    const Eigen::Isometry3d camera_from_object = hit::isometry(p.T_camera_from_object);
+    const Eigen::Isometry3d camera_from_object = cop::isometry(p.T_camera_from_object);
     std::vector<float> vertices;
     std::vector<std::uint32_t> faces = object_faces;
     for (std::size_t v = 0; v < object.size(); v += 3) {
@@ -139,7 +124,7 @@ void write_overlays(const Context& context, const hit::Bundle& b,
   }
 }
 
-void write_scene(const hit::Bundle& b, const std::vector<results::FramePose>& poses,
+void write_scene(const hit::Bundle& b, const std::vector<cop::FramePose>& poses,
                  const std::filesystem::path& file) {
   results::SceneMesh object;
   io::TriangleMesh mesh = hit::object_mesh_metres(b);
@@ -155,7 +140,7 @@ void write_scene(const hit::Bundle& b, const std::vector<results::FramePose>& po
       shown ? flat_faces(shown->topology) : std::vector<std::uint32_t>{};
   std::vector<results::SceneFrame> frames;
   const std::int64_t first = poses.empty() ? 0 : poses.front().frame;
-  for (const results::FramePose& p : poses) {
+  for (const cop::FramePose& p : poses) {
     results::SceneFrame f;
     f.time_s = double(p.frame - first) / kFramesPerSecond;
     f.T_world_from_object = p.T_world_from_object;
@@ -166,7 +151,7 @@ void write_scene(const hit::Bundle& b, const std::vector<results::FramePose>& po
       const hit::HandTrack& hand = b.hands.at(*seg.hand);
       if (hand.T_camera_from_hand[i] && flat_faces(hand.topology) == hand_faces) {
         const Eigen::Isometry3d world_from_camera =
-            b.frames[i].T_world_from_camera ? hit::isometry(*b.frames[i].T_world_from_camera)
+            b.frames[i].T_world_from_camera ? cop::isometry(*b.frames[i].T_world_from_camera)
                                             : Eigen::Isometry3d::Identity();
         for (std::size_t v = 0; v < hand.vertex_count; ++v) {
           const float* q = &hand.vertices[(i * hand.vertex_count + v) * 3];
@@ -180,4 +165,4 @@ void write_scene(const hit::Bundle& b, const std::vector<results::FramePose>& po
   results::write_scene_glb(file, object, hand_faces, frames);
 }
 
-}  // namespace copvk::cop
+}  // namespace copvk::outputs

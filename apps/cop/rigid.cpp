@@ -1,8 +1,8 @@
-#include "results/rigid.h"
+#include "cop/rigid.h"
 
 #include <Eigen/Geometry>
 
-namespace copvk::results {
+namespace copvk::cop {
 namespace {
 
 Eigen::Matrix3d rotation(const Matrix4& m) {
@@ -44,4 +44,4 @@ Matrix4 interpolate_rigid(const Matrix4& a, const Matrix4& b, double w) {
   return compose(qa.slerp(w, qb).toRotationMatrix(), (1 - w) * ta + w * tb);
 }
 
-}  // namespace copvk::results
+}  // namespace copvk::cop

@@ -1,8 +1,7 @@
 #pragma once
-// The stable-grasp priors file (docs/format.md, "Stable-grasp priors"): per object category and
-// hand side, object-in-hand poses T_hand_from_object clustered from ground truth.
-#include <filesystem>
-#include <nlohmann/json.hpp>
+// Stable-grasp priors in memory: per object category and hand side, object-in-hand poses
+// T_hand_from_object clustered from ground truth (hit/grasp_priors_file.h reads and writes
+// them as docs/format.md's "Stable-grasp priors").
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,15 +28,6 @@ struct GraspPriors {
   std::vector<GraspPriorSet> sets;
   std::vector<std::string> warnings;  // members the reader does not know
 };
-
-nlohmann::json grasp_priors_json(const GraspPriors& priors);
-
-// Writes the file atomically. Throws copvk::Error naming the file on failure.
-void write_grasp_priors(const std::filesystem::path& file, const GraspPriors& priors);
-
-// Reads and checks the file. Throws copvk::Error (InvalidInput) listing every problem, each
-// naming the file, the JSON path and what was expected.
-GraspPriors read_grasp_priors(const std::filesystem::path& file);
 
 // The poses for (category, hand), or nullopt where the priors have none.
 std::optional<std::vector<GraspPrior>> find_grasp_priors(const GraspPriors& priors,

@@ -1,29 +1,33 @@
-#include "cop/grasp_priors_file.h"
+#include "hit/grasp_priors_file.h"
 
 #include <cmath>
 #include <set>
 #include <utility>
 
-#include "hit/eigen_pose.h"
+#include "cop/eigen_pose.h"
 #include "hit/json_fields.h"
 #include "hit/problems.h"
 #include "io/atomic_file.h"
 
-namespace copvk::cop {
+namespace copvk::hit {
 namespace {
+
+using cop::GraspPriors;
+using cop::GraspPriorSet;
+using cop::PriorFrame;
 
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-hit::Matrix4 matrix4(const ObjectInHand& pose) {
+Matrix4 matrix4(const ObjectInHand& pose) {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
   m.linear() = pose.rotation;
   m.translation() = pose.translation;
-  return hit::matrix4(m);
+  return cop::matrix4(m);
 }
 
-ObjectInHand object_in_hand(const hit::Matrix4& m) {
-  const Eigen::Isometry3d t = hit::isometry(m);
+ObjectInHand object_in_hand(const Matrix4& m) {
+  const Eigen::Isometry3d t = cop::isometry(m);
   return {t.linear(), t.translation()};
 }
 
@@ -33,7 +37,7 @@ class PriorsReader {
 
   GraspPriors read(const json& doc, const std::string& title) {
     if (!doc.is_object()) {
-      f_.problem("", "expected a JSON object, got " + hit::describe(doc));
+      f_.problem("", "expected a JSON object, got " + describe(doc));
       problems_.throw_if_any(title);
     }
     if (const auto v = f_.number(doc, "copvk_priors", ""); v && std::floor(*v) != 1)
@@ -48,15 +52,14 @@ class PriorsReader {
         if (*s == "palm")
           out_.frame = PriorFrame::Palm;
         else if (*s != "hand")
-          f_.problem("frame", "expected \"palm\" or \"hand\", got " + hit::describe(doc["frame"]));
+          f_.problem("frame", "expected \"palm\" or \"hand\", got " + describe(doc["frame"]));
       }
     const json* sets = f_.member(doc, "priors", "", true);
     if (sets && !sets->is_array())
       f_.problem("priors",
-                 "expected an array of priors per category and hand, got " + hit::describe(*sets));
+                 "expected an array of priors per category and hand, got " + describe(*sets));
     else if (sets)
-      for (std::size_t i = 0; i < sets->size(); ++i)
-        read_set((*sets)[i], hit::index_path("priors", i));
+      for (std::size_t i = 0; i < sets->size(); ++i) read_set((*sets)[i], index_path("priors", i));
     problems_.throw_if_any(title);
     return std::move(out_);
   }
@@ -64,8 +67,7 @@ class PriorsReader {
  private:
   void read_set(const json& rec, const std::string& at) {
     if (!rec.is_object()) {
-      f_.problem(at,
-                 "expected an object {category, hand, samples, poses}, got " + hit::describe(rec));
+      f_.problem(at, "expected an object {category, hand, samples, poses}, got " + describe(rec));
       return;
     }
     f_.unknown_members(rec, at, {"category", "hand", "samples", "poses"}, out_.warnings);
@@ -81,7 +83,7 @@ class PriorsReader {
     if (const auto hand = f_.string(rec, "hand", at); !hand)
       ok = false;
     else if (*hand != "left" && *hand != "right") {
-      f_.problem(at + ".hand", "expected \"left\" or \"right\", got " + hit::describe(rec["hand"]));
+      f_.problem(at + ".hand", "expected \"left\" or \"right\", got " + describe(rec["hand"]));
       ok = false;
     } else
       set.hand = *hand;
@@ -111,23 +113,22 @@ class PriorsReader {
     const json* poses = f_.member(rec, "poses", at, true);
     if (!poses) return false;
     if (!poses->is_array() || poses->empty()) {
-      f_.problem(at + ".poses",
-                 "expected a non-empty array of {T_hand_from_object, members}, got " +
-                     hit::describe(*poses));
+      f_.problem(
+          at + ".poses",
+          "expected a non-empty array of {T_hand_from_object, members}, got " + describe(*poses));
       return false;
     }
     bool ok = true;
     for (std::size_t i = 0; i < poses->size(); ++i) {
-      const std::string pat = hit::index_path(at + ".poses", i);
+      const std::string pat = index_path(at + ".poses", i);
       const json& p = (*poses)[i];
       if (!p.is_object()) {
-        f_.problem(pat,
-                   "expected an object {T_hand_from_object, members}, got " + hit::describe(p));
+        f_.problem(pat, "expected an object {T_hand_from_object, members}, got " + describe(p));
         ok = false;
         continue;
       }
       f_.unknown_members(p, pat, {"T_hand_from_object", "members"}, out_.warnings);
-      std::optional<hit::Matrix4> t;
+      std::optional<Matrix4> t;
       if (const json* m = f_.member(p, "T_hand_from_object", pat, true))
         t = f_.rigid(*m, pat + ".T_hand_from_object");
       const auto members = f_.integer(p, "members", pat);
@@ -143,8 +144,8 @@ class PriorsReader {
     return ok;
   }
 
-  hit::Problems problems_;
-  hit::JsonFields f_;
+  Problems problems_;
+  JsonFields f_;
   GraspPriors out_;
   std::set<std::pair<std::string, std::string>> seen_;
 };
@@ -172,16 +173,8 @@ void write_grasp_priors(const fs::path& file, const GraspPriors& priors) {
 }
 
 GraspPriors read_grasp_priors(const fs::path& file) {
-  const json doc = hit::read_json_file(file, "priors file");
+  const json doc = read_json_file(file, "priors file");
   return PriorsReader(file).read(doc, "invalid priors file " + file.string());
 }
 
-std::optional<std::vector<GraspPrior>> find_grasp_priors(const GraspPriors& priors,
-                                                         const std::string& category,
-                                                         const std::string& hand) {
-  for (const GraspPriorSet& s : priors.sets)
-    if (s.category == category && s.hand == hand) return s.poses;
-  return std::nullopt;
-}
-
-}  // namespace copvk::cop
+}  // namespace copvk::hit
