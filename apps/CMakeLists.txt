@@ -1,4 +1,3 @@
-add_subdirectory(cop)
 add_subdirectory(io)
 add_subdirectory(hit)
 add_subdirectory(results)

@@ -1,12 +1,38 @@
-# Installs the build into a scratch prefix, then configures, builds and runs tests/package.
+# Installs the build into a scratch prefix, then configures, builds and runs tests/package:
+# the engine consumer, examples/cop_in_memory.cpp, and the README's embedding snippet (the
+# first ```cpp block under "## Embedding"), compiled as it stands.
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix
                 RESULT_VARIABLE r)
 if(NOT r EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif()
+foreach(private buffer.h command_stream.h compute_pipeline.h shader_registry.h mesh_topology.h)
+  if(EXISTS ${WORK}/prefix/include/copvk/engine/${private})
+    message(FATAL_ERROR "the engine's internal header ${private} is installed")
+  endif()
+endforeach()
+
+file(READ ${SOURCE}/README.md readme)
+string(FIND "${readme}" "\n## Embedding\n" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "README.md has no \"## Embedding\" section")
+endif()
+string(SUBSTRING "${readme}" ${at} -1 readme)
+string(FIND "${readme}" "```cpp\n" open)
+string(SUBSTRING "${readme}" ${open} -1 readme)
+string(LENGTH "```cpp\n" skip)
+string(SUBSTRING "${readme}" ${skip} -1 readme)
+string(FIND "${readme}" "```" close)
+if(open EQUAL -1 OR close EQUAL -1)
+  message(FATAL_ERROR "README.md's Embedding section has no ```cpp block")
+endif()
+string(SUBSTRING "${readme}" 0 ${close} snippet)
+file(WRITE ${WORK}/readme_snippet.cpp "${snippet}")
+
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE}/tests/package -B ${WORK}/build
-                        -DCMAKE_PREFIX_PATH=${WORK}/prefix RESULT_VARIABLE r)
+                        -DCMAKE_PREFIX_PATH=${WORK}/prefix
+                        -DREADME_SNIPPET=${WORK}/readme_snippet.cpp RESULT_VARIABLE r)
 if(NOT r EQUAL 0)
   message(FATAL_ERROR "configuring a project with find_package(copvk) failed")
 endif()
@@ -14,7 +40,9 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE r
 if(NOT r EQUAL 0)
   message(FATAL_ERROR "building against the installed copvk failed")
 endif()
-execute_process(COMMAND ${WORK}/build/consumer RESULT_VARIABLE r)
-if(NOT r EQUAL 0)
-  message(FATAL_ERROR "the consumer program failed")
-endif()
+foreach(program consumer cop_in_memory)
+  execute_process(COMMAND ${WORK}/build/${program} RESULT_VARIABLE r)
+  if(NOT r EQUAL 0)
+    message(FATAL_ERROR "${program}, built against the installed copvk, failed (exit ${r})")
+  endif()
+endforeach()

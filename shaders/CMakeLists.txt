@@ -82,7 +82,7 @@ endforeach()
 
 configure_file(shader_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/shader_registry.cpp @ONLY)
 add_library(copvk_shaders OBJECT ${cpp_files} ${CMAKE_CURRENT_BINARY_DIR}/shader_registry.cpp)
-target_include_directories(copvk_shaders PRIVATE ${PROJECT_SOURCE_DIR}/engine/include)
+target_include_directories(copvk_shaders PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 
 set(COPVK_SPIRV_FILES ${spv_files} CACHE INTERNAL "SPIR-V modules built from shaders/")
 set(COPVK_SHADER_TARGET_ENV ${COPVK_SHADER_TARGET_ENV} CACHE INTERNAL "")

@@ -5,10 +5,10 @@
 #include <functional>
 #include <numbers>
 
-#include "cop/cop_run.h"
 #include "cop/eigen_pose.h"
-#include "cop/initialisations.h"
-#include "cop/segment_input.h"
+#include "copvk/cop/cop_run.h"
+#include "copvk/cop/initialisations.h"
+#include "copvk/cop/segment_input.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/row_major.h"
 #include "eval/run_metrics.h"

@@ -14,11 +14,19 @@
 #include <set>
 #include <stdexcept>
 
+#include "copvk/engine/error.h"
 #include "copvk/optim/copvk_hand.h"
 
 using namespace copvk;
 
 namespace {
+
+// Bad arguments are copvk::Error of kind InvalidInput, as every library reports them.
+auto invalid_input() {
+  return Catch::Predicate<copvk::Error>(
+      [](const copvk::Error& e) { return e.kind() == copvk::ErrorKind::InvalidInput; },
+      "an InvalidInput error");
+}
 
 using Vec3 = Eigen::Vector3d;
 using Triangle = std::array<Vec3, 3>;
@@ -536,16 +544,18 @@ TEST_CASE("copvk hand: limits, named poses and bad input", "[hand]") {
   for (double closure : {0.0, 0.25, 0.5, 0.75, 1.0})
     CHECK(within_limits(copvk_hand_pose_power_grasp(closure)));
   CHECK(copvk_hand_pose_power_grasp(0.0) == copvk_hand_pose_open());
-  CHECK_THROWS_AS(copvk_hand_pose_power_grasp(1.5), std::invalid_argument);
+  CHECK_THROWS_MATCHES(copvk_hand_pose_power_grasp(1.5), copvk::Error, invalid_input());
 
-  CHECK_THROWS_AS(pose_copvk_hand(m, std::vector<double>(44, 0.0)), std::invalid_argument);
-  CHECK_THROWS_AS(pose_copvk_hand(m, std::vector<double>(46, 0.0)), std::invalid_argument);
+  CHECK_THROWS_MATCHES(pose_copvk_hand(m, std::vector<double>(44, 0.0)), copvk::Error,
+                       invalid_input());
+  CHECK_THROWS_MATCHES(pose_copvk_hand(m, std::vector<double>(46, 0.0)), copvk::Error,
+                       invalid_input());
   std::vector<double> bad(45, 0.0);
   bad[7] = std::numeric_limits<double>::quiet_NaN();
-  CHECK_THROWS_AS(pose_copvk_hand(m, bad), std::invalid_argument);
-  CHECK_THROWS_AS(clamp_to_limits(m, bad), std::invalid_argument);
+  CHECK_THROWS_MATCHES(pose_copvk_hand(m, bad), copvk::Error, invalid_input());
+  CHECK_THROWS_MATCHES(clamp_to_limits(m, bad), copvk::Error, invalid_input());
   bad[7] = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_AS(copvk_hand_joint_transforms(m, bad), std::invalid_argument);
+  CHECK_THROWS_MATCHES(copvk_hand_joint_transforms(m, bad), copvk::Error, invalid_input());
 }
 
 TEST_CASE("copvk hand: the power grasp wraps a 7.5 cm cylinder", "[hand]") {

@@ -6,9 +6,9 @@
 #include <algorithm>
 
 #include "cop/eigen_pose.h"
-#include "cop/segment_input.h"
 #include "cop/tracked_start.h"
-#include "cop/unseen_hand_frames.h"
+#include "copvk/cop/segment_input.h"
+#include "copvk/cop/unseen_hand_frames.h"
 #include "copvk/optim/mesh_normals.h"
 #include "eval/ground_truth_pose.h"
 #include "hit/bundle.h"

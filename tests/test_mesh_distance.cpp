@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 
+#include "copvk/engine/error.h"
 #include "copvk/optim/kabsch.h"
 #include "copvk/optim/mesh_distance.h"
 #include "support/scenes.h"
@@ -140,5 +141,8 @@ TEST_CASE("fit_rigid recovers a rigid transform and never returns a reflection",
     REQUIRE(M.topLeftCorner<3, 3>().determinant() == Approx(1.0));
   }
   std::vector<Eigen::Vector3d> line = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
-  REQUIRE_THROWS_AS(copvk::fit_rigid(line, line), std::invalid_argument);
+  REQUIRE_THROWS_MATCHES(copvk::fit_rigid(line, line), copvk::Error,
+                         Catch::Predicate<copvk::Error>([](const copvk::Error& e) {
+                           return e.kind() == copvk::ErrorKind::InvalidInput;
+                         }));
 }

@@ -9,7 +9,7 @@
 #include <map>
 #include <numbers>
 
-#include "cop/initialisations.h"
+#include "copvk/cop/initialisations.h"
 #include "copvk/optim/copvk_hand.h"
 #include "copvk/optim/grasp_priors.h"
 #include "copvk/optim/mesh_normals.h"

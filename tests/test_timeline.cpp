@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "cop/cop_run.h"
 #include "cop/eigen_pose.h"
+#include "copvk/cop/cop_run.h"
 #include "copvk/engine/depth_rasterizer.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/pose_metrics.h"

@@ -15,6 +15,16 @@ add_library(copvk_cop STATIC
   tracked_start.cpp
   cop_run.cpp)
 add_library(copvk::cop ALIAS copvk_cop)
-target_include_directories(copvk_cop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# include/: the installed API (copvk/copvk.h, copvk/cop/). The folder above: the in-tree
+# helpers the other apps share (cop/frame_crop.h, cop/eigen_pose.h, ...), not installed.
+target_include_directories(copvk_cop PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(copvk_cop PUBLIC copvk::optim copvk::engine Eigen3::Eigen)
 target_compile_options(copvk_cop PRIVATE -Wall -Wextra)
+set_target_properties(copvk_cop PROPERTIES EXPORT_NAME cop OUTPUT_NAME copvk_cop)
+install(TARGETS copvk_cop EXPORT copvkTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/copvk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

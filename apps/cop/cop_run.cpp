@@ -1,4 +1,4 @@
-#include "cop/cop_run.h"
+#include "copvk/cop/cop_run.h"
 
 #include <algorithm>
 #include <array>
@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "cop/eigen_pose.h"
-#include "cop/initialisations.h"
 #include "cop/tracked_start.h"
+#include "copvk/cop/initialisations.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk/optim/mesh_simplification.h"

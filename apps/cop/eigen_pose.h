@@ -2,7 +2,7 @@
 // A timeline's row-major 4x4 rigid transforms as Eigen isometries and back.
 #include <Eigen/Geometry>
 
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 
 namespace copvk::cop {
 

@@ -1,4 +1,4 @@
-#include "cop/frame_poses.h"
+#include "copvk/cop/frame_poses.h"
 
 #include <algorithm>
 #include <map>

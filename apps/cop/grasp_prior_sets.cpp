@@ -1,4 +1,4 @@
-#include "cop/grasp_prior_sets.h"
+#include "copvk/cop/grasp_prior_sets.h"
 
 namespace copvk::cop {
 

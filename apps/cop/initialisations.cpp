@@ -1,4 +1,4 @@
-#include "cop/initialisations.h"
+#include "copvk/cop/initialisations.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,9 +1,9 @@
-#include "cop/mask_fit.h"
+#include "copvk/cop/mask_fit.h"
 
 #include <map>
 
 #include "cop/frame_crop.h"
-#include "cop/segment_input.h"
+#include "copvk/cop/segment_input.h"
 #include "copvk/optim/row_major.h"
 
 namespace copvk::cop {

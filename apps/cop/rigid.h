@@ -1,6 +1,6 @@
 #pragma once
 // Rigid transforms as row-major 4x4 arrays (cop::Matrix4): products, inverses, interpolation.
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 
 namespace copvk::cop {
 

@@ -1,4 +1,4 @@
-#include "cop/segment_input.h"
+#include "copvk/cop/segment_input.h"
 
 #include <cmath>
 

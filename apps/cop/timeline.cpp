@@ -1,4 +1,4 @@
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 
 #include <cmath>
 

@@ -9,9 +9,9 @@
 #include <cstddef>
 #include <optional>
 
-#include "cop/mask_fit.h"
-#include "cop/segment_input.h"
-#include "cop/timeline.h"
+#include "copvk/cop/mask_fit.h"
+#include "copvk/cop/segment_input.h"
+#include "copvk/cop/timeline.h"
 #include "copvk/optim/segment_solver.h"
 
 namespace copvk::cop {

@@ -1,10 +1,10 @@
-#include "cop/unseen_hand_frames.h"
+#include "copvk/cop/unseen_hand_frames.h"
 
 #include <map>
 #include <optional>
 
 #include "cop/eigen_pose.h"
-#include "cop/segment_input.h"
+#include "copvk/cop/segment_input.h"
 
 namespace copvk::cop {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "bench_timing.h"
 #include "commands.h"
-#include "cop/cop_run.h"
+#include "copvk/cop/cop_run.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
 #include "eval/run_metrics.h"

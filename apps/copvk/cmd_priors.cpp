@@ -6,7 +6,7 @@
 #include "bundle_options.h"
 #include "commands.h"
 #include "cop/eigen_pose.h"
-#include "cop/segment_input.h"
+#include "copvk/cop/segment_input.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/grasp_priors.h"
 #include "copvk/optim/palm_frame.h"

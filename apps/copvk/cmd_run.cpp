@@ -5,7 +5,7 @@
 #include "bench_timing.h"
 #include "bundle_options.h"
 #include "commands.h"
-#include "cop/cop_run.h"
+#include "copvk/cop/cop_run.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
 #include "hit/bundle.h"

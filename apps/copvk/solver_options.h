@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cop/cop_run.h"
+#include "copvk/cop/cop_run.h"
 
 namespace copvk::cli {
 

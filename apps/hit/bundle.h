@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 
 namespace copvk::hit {
 

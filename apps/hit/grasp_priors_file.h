@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "cop/grasp_prior_sets.h"
+#include "copvk/cop/grasp_prior_sets.h"
 
 namespace copvk::hit {
 

@@ -2,7 +2,7 @@
 // A loaded bundle as COP's in-memory input (cop/timeline.h): the object mesh read in metres,
 // and the frames' masks read from the bundle's files when COP asks for them.
 #include "cop/frame_crop.h"
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 #include "hit/bundle.h"
 
 namespace copvk::hit {

@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "cop/cop_run.h"
+#include "copvk/cop/cop_run.h"
 #include "copvk/engine/context.h"
 #include "hit/bundle.h"
 #include "results/poses_file.h"

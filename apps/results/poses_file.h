@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cop/frame_poses.h"
+#include "copvk/cop/frame_poses.h"
 
 namespace copvk::results {
 

@@ -1,4 +1,4 @@
-#include "copvk/engine/buffer.h"
+#include "buffer.h"
 
 #include <algorithm>
 #include <utility>

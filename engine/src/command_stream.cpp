@@ -1,4 +1,4 @@
-#include "copvk/engine/command_stream.h"
+#include "command_stream.h"
 
 #include <cstring>
 #include <map>

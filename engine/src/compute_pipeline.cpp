@@ -1,7 +1,7 @@
-#include "copvk/engine/compute_pipeline.h"
+#include "compute_pipeline.h"
 
 #include "copvk/engine/error.h"
-#include "copvk/engine/shader_registry.h"
+#include "shader_registry.h"
 
 namespace copvk {
 

@@ -6,6 +6,9 @@
 #include <cstring>
 #include <string>
 
+#include "buffer.h"
+#include "command_stream.h"
+#include "compute_pipeline.h"
 #include "copvk/engine/error.h"
 #include "dispatch_size.h"
 
@@ -24,21 +27,44 @@ constexpr std::uint32_t kFarBits = 0x7f800000u;  // +infinity
 
 }  // namespace
 
+struct DepthRasterizer::Impl {
+  Impl(const Context& context, std::uint32_t width, std::uint32_t height, float near_z)
+      : context_(context),
+        width_(width),
+        height_(height),
+        near_z_(near_z),
+        pipeline_(context, "depth_raster", 4, sizeof(DepthRasterParams)),
+        stream_(context),
+        depth_(context, std::size_t(width) * height * 4, MemoryUse::Readback),
+        face_(context, std::size_t(width) * height * 4, MemoryUse::Readback) {}
+
+  DepthImage render(std::span<const float> vertices, std::span<const std::uint32_t> faces,
+                    const Intrinsics& K);
+
+  const Context& context_;
+  std::uint32_t width_, height_;
+  float near_z_;
+  ComputePipeline pipeline_;
+  CommandStream stream_;
+  Buffer depth_, face_;
+};
+
 DepthRasterizer::DepthRasterizer(const Context& context, std::uint32_t width, std::uint32_t height,
-                                 float near_z)
-    : context_(context),
-      width_(width),
-      height_(height),
-      near_z_(near_z),
-      pipeline_(context, "depth_raster", 4, sizeof(DepthRasterParams)),
-      stream_(context),
-      depth_(context, std::size_t(width) * height * 4, MemoryUse::Readback),
-      face_(context, std::size_t(width) * height * 4, MemoryUse::Readback) {
+                                 float near_z) {
   if (width == 0 || height == 0) fail_input("depth rasterizer: the image size must be non-zero");
+  impl_ = std::make_unique<Impl>(context, width, height, near_z);
 }
+
+DepthRasterizer::~DepthRasterizer() = default;
 
 DepthImage DepthRasterizer::render(std::span<const float> vertices,
                                    std::span<const std::uint32_t> faces, const Intrinsics& K) {
+  return impl_->render(vertices, faces, K);
+}
+
+DepthImage DepthRasterizer::Impl::render(std::span<const float> vertices,
+                                         std::span<const std::uint32_t> faces,
+                                         const Intrinsics& K) {
   const std::size_t nv = vertices.size() / 3, nf = faces.size() / 3;
   if (vertices.size() % 3 != 0 || faces.size() % 3 != 0)
     fail_input("depth rasterizer: vertices and faces must come in threes");

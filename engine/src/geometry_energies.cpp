@@ -6,9 +6,9 @@
 #include <map>
 #include <string>
 
-#include "copvk/engine/buffer.h"
-#include "copvk/engine/command_stream.h"
-#include "copvk/engine/compute_pipeline.h"
+#include "buffer.h"
+#include "command_stream.h"
+#include "compute_pipeline.h"
 #include "copvk/engine/error.h"
 #include "culling_bounds.h"
 #include "dispatch_size.h"

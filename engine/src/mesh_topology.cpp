@@ -1,4 +1,4 @@
-#include "copvk/engine/mesh_topology.h"
+#include "mesh_topology.h"
 
 namespace copvk {
 

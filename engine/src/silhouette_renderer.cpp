@@ -5,12 +5,12 @@
 #include <cstring>
 #include <map>
 
-#include "copvk/engine/buffer.h"
-#include "copvk/engine/command_stream.h"
-#include "copvk/engine/compute_pipeline.h"
+#include "buffer.h"
+#include "command_stream.h"
+#include "compute_pipeline.h"
 #include "copvk/engine/error.h"
-#include "copvk/engine/mesh_topology.h"
 #include "dispatch_size.h"
+#include "mesh_topology.h"
 #include "render_checks.h"
 #include "tile_layout.h"
 

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "copvk/engine/error.h"
 #include "copvk/optim/mesh_normals.h"
 #include "copvk_hand_geometry.h"
 
@@ -59,10 +59,9 @@ void set_limits(CopvkHandModel& model) {
 
 void check_theta(std::span<const double> theta) {
   if (theta.size() != std::size_t(CopvkHandModel::kPose))
-    throw std::invalid_argument("copvk hand: " + std::to_string(theta.size()) +
-                                " articulation values; expected 45");
+    fail_input("copvk hand: " + std::to_string(theta.size()) + " articulation values; expected 45");
   for (double v : theta)
-    if (!std::isfinite(v)) throw std::invalid_argument("copvk hand: non-finite articulation value");
+    if (!std::isfinite(v)) fail_input("copvk hand: non-finite articulation value");
 }
 
 Mat3 frame_of(const CopvkHandModel& model, int j) {
@@ -244,8 +243,7 @@ std::vector<double> copvk_hand_pose_open() {
 }
 
 std::vector<double> copvk_hand_pose_power_grasp(double closure) {
-  if (!(closure >= 0 && closure <= 1))
-    throw std::invalid_argument("copvk hand: power grasp closure outside [0, 1]");
+  if (!(closure >= 0 && closure <= 1)) fail_input("copvk hand: power grasp closure outside [0, 1]");
   const std::vector<double> grasp = flatten({{
       {0, 0.93, 0.0},
       {0, 0.58, 0},

@@ -2,14 +2,15 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
-#include <stdexcept>
+
+#include "copvk/engine/error.h"
 
 namespace copvk {
 
 Eigen::Matrix4d fit_rigid(std::span<const Eigen::Vector3d> from,
                           std::span<const Eigen::Vector3d> to, std::span<const double> weights) {
   if (from.size() != to.size() || (!weights.empty() && weights.size() != from.size()))
-    throw std::invalid_argument("fit_rigid: point lists of different lengths");
+    fail_input("fit_rigid: point lists of different lengths");
   double total = 0;
   Eigen::Vector3d mean_from = Eigen::Vector3d::Zero(), mean_to = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < from.size(); ++i) {
@@ -18,7 +19,7 @@ Eigen::Matrix4d fit_rigid(std::span<const Eigen::Vector3d> from,
     mean_from += w * from[i];
     mean_to += w * to[i];
   }
-  if (!(total > 0)) throw std::invalid_argument("fit_rigid: no weighted points");
+  if (!(total > 0)) fail_input("fit_rigid: no weighted points");
   mean_from /= total;
   mean_to /= total;
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
@@ -28,8 +29,7 @@ Eigen::Matrix4d fit_rigid(std::span<const Eigen::Vector3d> from,
   }
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d s = svd.singularValues();
-  if (!(s(1) > 1e-12 * std::max(1.0, s(0))))
-    throw std::invalid_argument("fit_rigid: the points lie on one line");
+  if (!(s(1) > 1e-12 * std::max(1.0, s(0)))) fail_input("fit_rigid: the points lie on one line");
   Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
   D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
   const Eigen::Matrix3d R = svd.matrixV() * D * svd.matrixU().transpose();

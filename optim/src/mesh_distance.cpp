@@ -6,7 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
+
+#include "copvk/engine/error.h"
 
 namespace copvk {
 namespace {
@@ -37,12 +38,11 @@ class NodeStack {
 MeshDistance::MeshDistance(std::span<const double> vertices, std::span<const std::uint32_t> faces)
     : faces_(faces.begin(), faces.end()) {
   if (vertices.size() % 3 != 0 || faces.size() % 3 != 0 || faces.empty())
-    throw std::invalid_argument("mesh distance: expected xyz vertices and at least one triangle");
+    fail_input("mesh distance: expected xyz vertices and at least one triangle");
   for (std::size_t i = 0; i < vertices.size(); i += 3)
     vertices_.emplace_back(vertices[i], vertices[i + 1], vertices[i + 2]);
   for (std::uint32_t f : faces_)
-    if (f >= vertices_.size())
-      throw std::invalid_argument("mesh distance: face index out of range");
+    if (f >= vertices_.size()) fail_input("mesh distance: face index out of range");
   for (std::size_t f = 0; f < faces_.size(); f += 3) {
     const Eigen::Vector3d &a = vertices_[faces_[f]], &b = vertices_[faces_[f + 1]],
                           &c = vertices_[faces_[f + 2]];

@@ -4,12 +4,10 @@
 // masks and its shaded images from this (shaders/depth_raster.comp states the exact rules).
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <vector>
 
-#include "copvk/engine/buffer.h"
-#include "copvk/engine/command_stream.h"
-#include "copvk/engine/compute_pipeline.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/silhouette_renderer.h"
 
@@ -26,6 +24,7 @@ class DepthRasterizer {
  public:
   DepthRasterizer(const Context& context, std::uint32_t width, std::uint32_t height,
                   float near_z = 0.01f);
+  ~DepthRasterizer();
   DepthRasterizer(const DepthRasterizer&) = delete;
   DepthRasterizer& operator=(const DepthRasterizer&) = delete;
 
@@ -35,12 +34,8 @@ class DepthRasterizer {
                     const Intrinsics& K);
 
  private:
-  const Context& context_;
-  std::uint32_t width_, height_;
-  float near_z_;
-  ComputePipeline pipeline_;
-  CommandStream stream_;
-  Buffer depth_, face_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace copvk

@@ -65,13 +65,13 @@ struct CopvkHandModel {
 
 CopvkHandModel make_copvk_hand(HandSide side);
 
-// G_j for every joint, row-major 4x4, hand frame. Throws std::invalid_argument unless theta has
-// 45 finite values.
+// G_j for every joint, row-major 4x4, hand frame. Throws copvk::Error (InvalidInput) unless
+// theta has 45 finite values.
 std::vector<std::array<double, 16>> copvk_hand_joint_transforms(const CopvkHandModel& model,
                                                                 std::span<const double> theta45);
 
-// The posed mesh (hand frame) with normals and contact regions. Throws std::invalid_argument
-// unless theta has 45 finite values.
+// The posed mesh (hand frame) with normals and contact regions. Throws copvk::Error
+// (InvalidInput) unless theta has 45 finite values.
 HandMesh pose_copvk_hand(const CopvkHandModel& model, std::span<const double> theta45);
 
 // The posed mesh's vertices alone (V x 3, metres, hand frame), without the normals that cost
@@ -79,14 +79,14 @@ HandMesh pose_copvk_hand(const CopvkHandModel& model, std::span<const double> th
 std::vector<double> pose_copvk_hand_vertices(const CopvkHandModel& model,
                                              std::span<const double> theta45);
 
-// theta with every component clamped to [theta_min, theta_max]. Throws std::invalid_argument
-// unless theta has 45 finite values.
+// theta with every component clamped to [theta_min, theta_max]. Throws copvk::Error
+// (InvalidInput) unless theta has 45 finite values.
 std::vector<double> clamp_to_limits(const CopvkHandModel& model, std::span<const double> theta45);
 
 // Named poses (within the limits) for synthetic data.
 std::vector<double> copvk_hand_pose_open();  // relaxed, slightly curved
 // closure 0: the open pose; 1: a cylinder power grasp around an object about 7.5 cm across.
-// Throws std::invalid_argument unless closure is in [0, 1].
+// Throws copvk::Error (InvalidInput) unless closure is in [0, 1].
 std::vector<double> copvk_hand_pose_power_grasp(double closure);
 
 }  // namespace copvk

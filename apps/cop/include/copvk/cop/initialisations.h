@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "cop/grasp_prior_sets.h"
-#include "cop/segment_input.h"
-#include "cop/timeline.h"
+#include "copvk/cop/grasp_prior_sets.h"
+#include "copvk/cop/segment_input.h"
+#include "copvk/cop/timeline.h"
 #include "copvk/optim/segment_solver.h"
 
 namespace copvk::cop {

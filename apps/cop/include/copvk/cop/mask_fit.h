@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 #include "copvk/optim/segment_solver.h"
 
 namespace copvk::cop {

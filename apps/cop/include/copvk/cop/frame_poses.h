@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 
 namespace copvk::cop {
 

@@ -9,9 +9,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "cop/frame_poses.h"
-#include "cop/mask_fit.h"
-#include "cop/timeline.h"
+#include "copvk/cop/frame_poses.h"
+#include "copvk/cop/mask_fit.h"
+#include "copvk/cop/timeline.h"
 
 namespace copvk::cop {
 

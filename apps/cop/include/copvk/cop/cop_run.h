@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "cop/frame_poses.h"
-#include "cop/grasp_prior_sets.h"
-#include "cop/initialisations.h"
-#include "cop/segment_input.h"
-#include "cop/timeline.h"
-#include "cop/unseen_hand_frames.h"
+#include "copvk/cop/frame_poses.h"
+#include "copvk/cop/grasp_prior_sets.h"
+#include "copvk/cop/initialisations.h"
+#include "copvk/cop/segment_input.h"
+#include "copvk/cop/timeline.h"
+#include "copvk/cop/unseen_hand_frames.h"
 #include "copvk/engine/context.h"
 #include "copvk/optim/segment_solver.h"
 
@@ -170,8 +170,10 @@ std::vector<PoseSample> pose_samples(const CopResult& result);
 // every start diverged.
 std::size_t choose_start(const SolvedSegment& segment, Select select, std::string& reason);
 
-// Throws copvk::Error (InvalidInput) for a segment without usable frames, (Numerical) when
-// every initialisation of a segment diverges. `on_step` is called after each optimiser step.
+// Throws copvk::Error (InvalidInput) for a timeline that check_timeline refuses or a segment
+// without usable frames, (Numerical) when every initialisation of a segment diverges. `on_step`
+// is called after each optimiser step, on the calling thread; to cancel, throw from it: the
+// exception passes through run_cop, which leaves nothing behind.
 CopResult run_cop(const Context& context, const Timeline& timeline, const CopSettings& settings,
                   const std::function<void(const CopProgress&)>& on_step = {});
 

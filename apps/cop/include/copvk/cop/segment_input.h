@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "cop/timeline.h"
+#include "copvk/cop/timeline.h"
 #include "copvk/optim/segment_energies.h"
 
 namespace copvk::cop {

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "copvk/engine/buffer.h"
-#include "copvk/engine/compute_pipeline.h"
+#include "buffer.h"
+#include "compute_pipeline.h"
 #include "copvk/engine/context.h"
 
 namespace copvk {
