@@ -57,6 +57,7 @@ configure_package_config_file(cmake/copvkConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/copvk)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/copvkConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/copvkConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/copvkConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/copvk)

@@ -12,6 +12,15 @@ foreach(private buffer.h command_stream.h compute_pipeline.h shader_registry.h m
     message(FATAL_ERROR "the engine's internal header ${private} is installed")
   endif()
 endforeach()
+# The installed tool finds what it ships beside itself, not in the source tree.
+if(EXISTS ${WORK}/prefix/bin/copvk)
+  execute_process(COMMAND ${WORK}/prefix/bin/copvk bench render --help OUTPUT_VARIABLE help
+                  RESULT_VARIABLE r)
+  string(FIND "${help}" "${WORK}/prefix/share/copvk/sample_mug.obj" at)
+  if(NOT r EQUAL 0 OR at EQUAL -1 OR NOT EXISTS ${WORK}/prefix/share/copvk/priors/epic_synth_priors.json)
+    message(FATAL_ERROR "the installed copvk does not find its shipped files under share/copvk")
+  endif()
+endif()
 
 file(READ ${SOURCE}/README.md readme)
 string(FIND "${readme}" "\n## Embedding\n" at)

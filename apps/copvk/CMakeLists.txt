@@ -27,12 +27,18 @@ add_executable(copvk
   cmd_run.cpp
   solver_options.cpp
   cmd_priors.cpp
-  cmd_hitbench.cpp)
+  cmd_hitbench.cpp
+  shipped_data.cpp)
 target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop copvk::outputs copvk::hitbench CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(copvk PRIVATE
-  COPVK_SAMPLE_MESH="${PROJECT_SOURCE_DIR}/assets/sample_mug.obj"
-  COPVK_DEFAULT_PRIORS="${PROJECT_SOURCE_DIR}/assets/priors/epic_synth_priors.json"
-  COPVK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(copvk PRIVATE COPVK_VERSION="${PROJECT_VERSION}")
 target_include_directories(copvk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(copvk PRIVATE -Wall -Wextra)
 install(TARGETS copvk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The files the tool ships (shipped_data.h), beside it in the build tree as once installed.
+set(shipped_priors ${PROJECT_SOURCE_DIR}/assets/priors/epic_synth_priors.json)
+set(shipped_mesh ${PROJECT_SOURCE_DIR}/assets/sample_mug.obj)
+configure_file(${shipped_priors} ${CMAKE_CURRENT_BINARY_DIR}/../share/copvk/priors/epic_synth_priors.json
+               COPYONLY)
+configure_file(${shipped_mesh} ${CMAKE_CURRENT_BINARY_DIR}/../share/copvk/sample_mug.obj COPYONLY)
+install(FILES ${shipped_priors} DESTINATION ${CMAKE_INSTALL_DATADIR}/copvk/priors)
+install(FILES ${shipped_mesh} DESTINATION ${CMAKE_INSTALL_DATADIR}/copvk)

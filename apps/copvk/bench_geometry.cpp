@@ -12,6 +12,7 @@
 #include "copvk/engine/geometry_energies.h"
 #include "copvk/optim/mesh_normals.h"
 #include "io/triangle_mesh.h"
+#include "shipped_data.h"
 
 namespace copvk::cli {
 namespace {
@@ -126,7 +127,8 @@ void add_bench_geometry_command(CLI::App& bench) {
   auto o = std::make_shared<GeometryBenchOptions>();
   auto* cmd = bench.add_subcommand(
       "geometry", "E_SG, E_push and E_pull with gradients: ms per evaluation for each T");
-  cmd->add_option("--mesh", o->mesh, "Object mesh")->default_val(COPVK_SAMPLE_MESH);
+  cmd->add_option("--mesh", o->mesh, "Object mesh")
+      ->default_val(shipped_file("sample_mug.obj").string());
   cmd->add_option("--frames", o->frames, "Frame counts T to time")->delimiter(',');
   cmd->add_option("--inits", o->inits, "Initialisations K")->default_val(10);
   cmd->add_option("--contacts", o->contacts, "Contact vertices C")->default_val(214);

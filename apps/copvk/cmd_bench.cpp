@@ -9,6 +9,7 @@
 #include "copvk/engine/context.h"
 #include "copvk/engine/silhouette_renderer.h"
 #include "io/triangle_mesh.h"
+#include "shipped_data.h"
 
 namespace copvk::cli {
 namespace {
@@ -79,7 +80,8 @@ void add_bench_command(CLI::App& app) {
   bench->require_subcommand(1);
   auto o = std::make_shared<BenchOptions>();
   auto* render = bench->add_subcommand("render", "Soft silhouette forward and backward throughput");
-  render->add_option("--mesh", o->mesh, "Mesh file")->default_val(COPVK_SAMPLE_MESH);
+  render->add_option("--mesh", o->mesh, "Mesh file")
+      ->default_val(shipped_file("sample_mug.obj").string());
   render->add_option("--size", o->size, "Render size R (R x R)")->default_val(256);
   render->add_option("--batch", o->batch, "Images per batch B")->default_val(300);
   render->add_option("--repeat", o->repeat, "Timed repetitions (median)")->default_val(3);

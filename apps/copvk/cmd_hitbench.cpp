@@ -21,6 +21,7 @@
 #include "outputs/run_outputs.h"
 #include "results/poses_file.h"
 #include "results/run_files.h"
+#include "shipped_data.h"
 #include "solver_options.h"
 
 namespace copvk::cli {
@@ -116,7 +117,9 @@ void add_hitbench_command(CLI::App& app) {
     if (!a->hand_model.empty()) set.umetrack_hand = io::load_umetrack_model(a->hand_model);
     std::optional<cop::GraspPriors> priors;
     const std::string priors_file =
-        a->priors == "default" ? (set.objects ? COPVK_DEFAULT_PRIORS : "") : a->priors;
+        a->priors == "default"
+            ? (set.objects ? shipped_file("priors/epic_synth_priors.json").string() : "")
+            : a->priors;
     if (!priors_file.empty()) priors = hit::read_grasp_priors(priors_file);
     const fs::path out = a->out;
     if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))

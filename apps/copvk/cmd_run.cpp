@@ -16,6 +16,7 @@
 #include "results/poses_file.h"
 #include "results/progress.h"
 #include "results/run_files.h"
+#include "shipped_data.h"
 #include "solver_options.h"
 
 namespace copvk::cli {
@@ -24,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunArgs {
-  std::string bundle, out, method = "cop", priors = COPVK_DEFAULT_PRIORS, device, progress = "auto";
+  std::string bundle, out, method = "cop", priors = "default", device, progress = "auto";
   SolverOptions solver;
   hit::LoadOptions load;
 };
@@ -42,7 +43,9 @@ void add_run_command(CLI::App& app) {
   add_solver_options(*cmd, a->solver);
   add_bundle_options(*cmd, a->load);
   cmd->add_option("--priors", a->priors,
-                  "Stable-grasp priors file (docs/format.md); '' for rotations spread over SO(3)");
+                  "Stable-grasp priors file (docs/format.md); 'default' for the shipped "
+                  "share/copvk/priors/epic_synth_priors.json, '' for rotations spread over SO(3)")
+      ->capture_default_str();
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
   cmd->add_option("--progress", a->progress, "auto, bar, jsonl or none");
   cmd->callback([a] {
@@ -56,10 +59,16 @@ void add_run_command(CLI::App& app) {
     for (const std::string& w : bundle.warnings) std::cerr << "copvk: warning: " << w << "\n";
     // Of the files as read now, not as they may be after a long optimisation.
     const std::string bundle_sha256 = hit::bundle_sha256(bundle, stop_if_interrupted);
-    // '' asks for the SO(3) spread; the shipped file may be missing from an installed copvk.
+    // '' asks for the SO(3) spread.
     std::optional<cop::GraspPriors> priors;
-    if (!a->priors.empty() && (a->priors != COPVK_DEFAULT_PRIORS || fs::exists(a->priors)))
-      priors = hit::read_grasp_priors(a->priors);
+    const fs::path priors_file = a->priors == "default"
+                                     ? shipped_file("priors/epic_synth_priors.json")
+                                     : fs::path(a->priors);
+    if (a->priors == "default" && !fs::exists(priors_file))
+      std::cerr << "copvk: warning: no shipped priors at " << priors_file.string()
+                << ": stable grasps start from rotations spread over SO(3)\n";
+    else if (!a->priors.empty())
+      priors = hit::read_grasp_priors(priors_file);
     settings.priors = priors ? &*priors : nullptr;
 
     ContextOptions context_options;
