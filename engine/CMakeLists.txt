@@ -3,6 +3,7 @@ add_library(copvk_engine STATIC
   src/device_selection.cpp
   src/context.cpp
   src/buffer.cpp
+  src/shader_interface.cpp
   src/compute_pipeline.cpp
   src/command_stream.cpp
   src/silhouette_renderer.cpp

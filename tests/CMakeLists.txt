@@ -45,7 +45,8 @@ set(copvk_test_files
   test_mesh_simplification.cpp
   test_resting_poses.cpp
   test_palm_frame.cpp
-  test_timeline.cpp)
+  test_timeline.cpp
+  test_shader_interface.cpp)
 add_executable(copvk_tests
   test_main.cpp
   support/test_context.cpp

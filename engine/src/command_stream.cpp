@@ -138,13 +138,11 @@ void CommandStream::bind(const ComputePipeline& pipeline,
     w.dstSet = set;
     w.dstBinding = i;
     w.descriptorCount = 1;
+    w.descriptorType = descriptor_type(pipeline.kind(i));
     if (VkFormat format = pipeline.texel_format(i); format != VK_FORMAT_UNDEFINED) {
-      w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
       views.push_back(b->texel_view(format));
       w.pTexelBufferView = &views.back();
     } else {
-      w.descriptorType = pipeline.is_uniform(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
       infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
       w.pBufferInfo = &infos.back();
     }

@@ -4,28 +4,91 @@
 #include "shader_registry.h"
 
 namespace copvk {
+namespace {
+
+bool is_texel(BindingKind kind) { return kind == BindingKind::UniformTexelBuffer; }
+
+TexelType numeric_type(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32G32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      return TexelType::Float;
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_R32G32_UINT:
+    case VK_FORMAT_R32G32B32A32_UINT:
+      return TexelType::Uint;
+    case VK_FORMAT_R32_SINT:
+    case VK_FORMAT_R32G32_SINT:
+    case VK_FORMAT_R32G32B32A32_SINT:
+      return TexelType::Int;
+    default:
+      return TexelType::None;
+  }
+}
+
+// Throws unless the C++ side's push-constant size, specialization constants and texel formats
+// agree with what the shader declares.
+void check_agreement(const std::string& name, const ShaderInterface& shader,
+                     std::uint32_t push_bytes, std::size_t constants, const TexelFormats& texels) {
+  const std::string at = "internal: shader " + name + ": ";
+  if (shader.push_constant_bytes != push_bytes)
+    fail_device(at + "declares " + std::to_string(shader.push_constant_bytes) +
+                " bytes of push constants; the C++ side passes " + std::to_string(push_bytes));
+  if (shader.specialization_constants > constants)
+    fail_device(at + "declares " + std::to_string(shader.specialization_constants) +
+                " specialization constants; the C++ side gives " + std::to_string(constants));
+  for (const ShaderBinding& b : shader.bindings) {
+    const auto it = texels.find(b.binding);
+    if (is_texel(b.kind) && it == texels.end())
+      fail_device(at + "binding " + std::to_string(b.binding) +
+                  " is a texel buffer; the C++ side gives it no format");
+    if (!is_texel(b.kind) && it != texels.end())
+      fail_device(at + "binding " + std::to_string(b.binding) +
+                  " is not a texel buffer; the C++ side gives it a format");
+    if (is_texel(b.kind) && numeric_type(it->second) != b.texel)
+      fail_device(at + "binding " + std::to_string(b.binding) +
+                  " reads texels of another numeric type than the C++ side's format");
+  }
+  for (const auto& [binding, format] : texels)
+    if (binding >= shader.bindings.size())
+      fail_device(at + "has no binding " + std::to_string(binding) +
+                  ", which the C++ side gives a texel format");
+}
+
+}  // namespace
+
+VkDescriptorType descriptor_type(BindingKind kind) {
+  switch (kind) {
+    case BindingKind::StorageBuffer:
+      return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case BindingKind::UniformBuffer:
+      return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case BindingKind::UniformTexelBuffer:
+      return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+  }
+  return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
 
 ComputePipeline::ComputePipeline(const Context& context, const std::string& shader_name,
-                                 std::uint32_t bindings, std::uint32_t push_constant_bytes,
+                                 std::uint32_t push_constant_bytes,
                                  const std::vector<std::uint32_t>& specialization,
-                                 const TexelBindings& texels, const UniformBindings& uniforms)
+                                 const TexelFormats& texels)
     : context_(context),
       name_(shader_name),
-      bindings_(bindings),
+      interface_(shader_interface(shaders::spirv(shader_name))),
       push_bytes_(push_constant_bytes),
-      texels_(texels),
-      uniforms_(uniforms) {
+      texels_(texels) {
+  check_agreement(shader_name, interface_, push_constant_bytes, specialization.size(), texels);
   const auto& vk = context.vk();
   const VkDevice device = context.device();
   const auto words = shaders::spirv(shader_name);
 
+  const std::uint32_t bindings = this->bindings();
   std::vector<VkDescriptorSetLayoutBinding> layout_bindings(bindings);
   for (std::uint32_t i = 0; i < bindings; ++i) {
     layout_bindings[i].binding = i;
-    layout_bindings[i].descriptorType = texel_format(i) != VK_FORMAT_UNDEFINED
-                                            ? VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER
-                                        : is_uniform(i) ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                        : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    layout_bindings[i].descriptorType = descriptor_type(kind(i));
     layout_bindings[i].descriptorCount = 1;
     layout_bindings[i].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
   }

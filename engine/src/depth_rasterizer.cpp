@@ -33,7 +33,7 @@ struct DepthRasterizer::Impl {
         width_(width),
         height_(height),
         near_z_(near_z),
-        pipeline_(context, "depth_raster", 4, sizeof(DepthRasterParams)),
+        pipeline_(context, "depth_raster", sizeof(DepthRasterParams)),
         stream_(context),
         depth_(context, std::size_t(width) * height * 4, MemoryUse::Readback),
         face_(context, std::size_t(width) * height * 4, MemoryUse::Readback) {}

@@ -101,28 +101,27 @@ struct GeometryEnergies::Impl {
         cluster_spheres(upload(c, clusters.spheres)),
         cluster_offsets(upload(c, clusters.offsets)),
         cluster_members(upload(c, clusters.order)),
-        pose(c, "pose_object", 5, sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
-        pull_nearest(c, "pull_nearest", 8, sizeof(GeometryParams), {},
+        pose(c, "pose_object", sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
+        pull_nearest(c, "pull_nearest", sizeof(GeometryParams), {},
                      {{0, kF4}, {1, kF4}, {2, kF4}, {3, kF4}, {4, kF4}, {5, kU1}, {6, kF4}}),
-        pull(c, "pull_energy", 4, sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
+        pull(c, "pull_energy", sizeof(GeometryParams), {}, {{0, kF4}, {1, kF4}, {2, kU1}}),
         stream(c) {}
 
   const ComputePipeline& consistency_pipeline(std::uint32_t frames) {
     auto& slot = consistency[frames];
     if (!slot)
       slot = std::make_unique<ComputePipeline>(
-          ctx, "contact_consistency_" + std::to_string(sort_size(frames)), 5,
-          sizeof(GeometryParams), std::vector<std::uint32_t>{frames},
-          TexelBindings{{0, kF4}, {1, kF4}, {2, kF4}});
+          ctx, "contact_consistency_" + std::to_string(sort_size(frames)), sizeof(GeometryParams),
+          std::vector<std::uint32_t>{frames}, TexelFormats{{0, kF4}, {1, kF4}, {2, kF4}});
     return *slot;
   }
 
   const ComputePipeline& push_pipeline(std::uint32_t contacts) {
     auto& slot = push[contacts];
     if (!slot)
-      slot = std::make_unique<ComputePipeline>(
-          ctx, "push_energy", 6, sizeof(GeometryParams), std::vector<std::uint32_t>{contacts},
-          TexelBindings{{0, kF4}, {1, kF4}, {3, kF4}}, UniformBindings{2});
+      slot = std::make_unique<ComputePipeline>(ctx, "push_energy", sizeof(GeometryParams),
+                                               std::vector<std::uint32_t>{contacts},
+                                               TexelFormats{{0, kF4}, {1, kF4}, {3, kF4}});
     return *slot;
   }
 

@@ -96,22 +96,22 @@ struct SilhouetteRenderer::Impl {
         n_pieces(static_cast<std::uint32_t>(topology.pieces.size())),
         spec({c.limits().subgroup_size * tiles_per_wg, tile.w, tile.h, tiles_per_wg, nv, nf,
               s.width, s.height, tiles_x, tiles_y, k_split, n_pieces, tile.px}),
-        project(c, "project_vertices", 3, sizeof(RasterParams), spec, {{0, kF4}, {1, kF4}}),
-        face_setup(c, "face_setup", 4, sizeof(RasterParams), spec, {{0, kU4}, {1, kF4}}),
-        bin_count(c, "bin_count", 4, sizeof(RasterParams), spec, {{0, kF4}, {1, kU4}}),
-        bin_fill(c, "bin_fill", 6, sizeof(RasterParams), spec,
+        project(c, "project_vertices", sizeof(RasterParams), spec, {{0, kF4}, {1, kF4}}),
+        face_setup(c, "face_setup", sizeof(RasterParams), spec, {{0, kU4}, {1, kF4}}),
+        bin_count(c, "bin_count", sizeof(RasterParams), spec, {{0, kF4}, {1, kU4}}),
+        bin_fill(c, "bin_fill", sizeof(RasterParams), spec,
                  {{0, kF4}, {1, kU4}, {2, kU1}, {4, kU1}}),
-        bin_sort_step(c, "bin_sort_step", 4, sizeof(SortStep), {}, {{0, kU1}, {1, kU1}, {2, kU2}}),
-        bin_order(c, "bin_order", 5, sizeof(RasterParams), spec,
+        bin_sort_step(c, "bin_sort_step", sizeof(SortStep), {}, {{0, kU1}, {1, kU1}, {2, kU2}}),
+        bin_order(c, "bin_order", sizeof(RasterParams), spec,
                   {{0, kU2}, {1, kU1}, {2, kF4}, {4, kU1}}),
-        scan_reduce(c, "scan_reduce", 3, sizeof(ScanParams), {}, {{0, kU1}}),
-        scan_blocks(c, "scan_blocks", 4, sizeof(ScanParams)),
-        scan_apply(c, "scan_apply", 3, sizeof(ScanParams), {}, {{1, kU1}, {2, kU1}}),
-        loss_reduce(c, "mask_loss_reduce", 2, sizeof(RasterParams), spec, {{0, kF2}}),
-        face_gradients(c, "face_gradients", 3, sizeof(RasterParams), spec, {{0, kU1}, {1, kF4}}),
-        vertex_gradients(c, "vertex_gradients", 9, sizeof(RasterParams), spec,
+        scan_reduce(c, "scan_reduce", sizeof(ScanParams), {}, {{0, kU1}}),
+        scan_blocks(c, "scan_blocks", sizeof(ScanParams)),
+        scan_apply(c, "scan_apply", sizeof(ScanParams), {}, {{1, kU1}, {2, kU1}}),
+        loss_reduce(c, "mask_loss_reduce", sizeof(RasterParams), spec, {{0, kF2}}),
+        face_gradients(c, "face_gradients", sizeof(RasterParams), spec, {{0, kU1}, {1, kF4}}),
+        vertex_gradients(c, "vertex_gradients", sizeof(RasterParams), spec,
                          {{0, kU4}, {1, kU1}, {2, kU1}, {3, kF2}, {5, kF4}, {6, kF4}, {8, kF4}}),
-        dispatch_args(c, "dispatch_args", 4, sizeof(std::uint32_t), spec),
+        dispatch_args(c, "dispatch_args", sizeof(std::uint32_t), spec),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
     for (std::uint32_t i = 0; i < nv; ++i) {
@@ -138,31 +138,30 @@ struct SilhouetteRenderer::Impl {
 
   // A raster shader specialised with constants 13, 14, ... (its variant flags); made on first
   // use and kept.
-  const ComputePipeline& variant(const std::string& shader, std::uint32_t buffers,
-                                 const std::vector<std::uint32_t>& flags,
-                                 const TexelBindings& texels) {
+  const ComputePipeline& variant(const std::string& shader, const std::vector<std::uint32_t>& flags,
+                                 const TexelFormats& texels) {
     auto& slot = variants[{shader, flags}];
     if (!slot) {
       auto constants = spec;
       constants.insert(constants.end(), flags.begin(), flags.end());
-      slot = std::make_unique<ComputePipeline>(ctx, shader, buffers, sizeof(RasterParams),
-                                               constants, texels);
+      slot =
+          std::make_unique<ComputePipeline>(ctx, shader, sizeof(RasterParams), constants, texels);
     }
     return *slot;
   }
   const ComputePipeline& raster_forward(bool first_pass, bool with_loss) {
-    return variant("raster_forward", 6, {first_pass, with_loss},
+    return variant("raster_forward", {first_pass, with_loss},
                    {{0, kU1}, {1, kF4}, {3, kU1}, {5, kU1}});
   }
   const ComputePipeline& raster_fused(bool store_silhouette) {
-    return variant("raster_fused", 9, {store_silhouette},
+    return variant("raster_fused", {store_silhouette},
                    {{0, kU1}, {1, kF4}, {3, kU1}, {5, kF1}, {8, kU1}});
   }
   const ComputePipeline& raster_backward(bool grad_from_image) {
-    return variant("raster_backward", 9, {grad_from_image},
+    return variant("raster_backward", {grad_from_image},
                    {{0, kU1}, {1, kF4}, {2, kF1}, {3, kU1}, {4, kF4}, {5, kF1}, {8, kU1}});
   }
-  const ComputePipeline& tile_classify() { return variant("tile_classify", 3, {}, {{0, kU1}}); }
+  const ComputePipeline& tile_classify() { return variant("tile_classify", {}, {{0, kU1}}); }
 
   const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
     Buffer& b = pool[name];
