@@ -13,8 +13,8 @@ rm -rf out/demo/sample_hit
 mkdir -p out/demo
 $copvk synth -o out/demo/sample_hit --seed 1 --frames 60 --category mug --scale 0.5
 $copvk validate out/demo/sample_hit
-# Lighter than SPEC.md's 30 frames x 200 steps at 256 x 256, so that two CPU cores finish in
-# about a minute; docs/benchmarks.md has the full setting's figures.
+# Lighter than the paper's 30 frames x 200 steps at 256 x 256 (docs/method.md), so that two
+# CPU cores finish in about a minute; docs/benchmarks.md has the full setting's figures.
 $copvk run out/demo/sample_hit -o out/demo/cop --frames 8 --iters 100 --render-size 128
 $copvk eval out/demo/cop out/demo/sample_hit --json out/demo/cop/eval.json
 echo "overlays: out/demo/cop/overlays/, glTF scene: out/demo/cop/scene.glb, metrics: out/demo/cop/eval.json"

@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// E_SG (SPEC.md) and its gradient for one (init k, object vertex v) per invocation, over every
-// contact vertex c: with x_t = |o_t - h_t,c|^2 over the T frames and w_t = lambda_f(t),
+// E_SG (docs/method.md) and its gradient for one (init k, object vertex v) per invocation, over
+// every contact vertex c: with x_t = |o_t - h_t,c|^2 over the T frames and w_t = lambda_f(t),
 //   F = sum_{i,j} w_i |x_i - x_j|,  dF/dx_i = sum_j (w_i + w_j) sgn(x_i - x_j),
 // both from the sorted x_t, O(T log T) instead of O(T^2): with n_b, W_b (n_a, W_a) the count
 // and weight of values strictly below (above) x_i, dF/dx_i = w_i (n_b - n_a) + W_b - W_a, and

@@ -1,12 +1,12 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Second half of E_pull (SPEC.md), for one (init, frame, fingertip region) per invocation: of
-// the region's contact vertices (pull_nearest.comp), the one with the smallest d = |q| (ties to
-// the earlier contact vertex) adds 0.1 lambda_f d / (fingertip regions) to the energy. An
-// empty region adds 0 and still counts in the mean, as the reference code's scatter_min does.
-// Out per invocation: (energy, object vertex as uint bits, 1 if it has a gradient, 0), dE/do,
-// dE/dn: the gradient flows through d only (the choices are piecewise constant). A fingertip
-// farther than the reach adds w reach and no gradient: it is not pulled (min(d, reach)).
+// Second half of E_pull (docs/method.md), for one (init, frame, fingertip region) per invocation:
+// of the region's contact vertices (pull_nearest.comp), the one with the smallest d = |q| (ties to
+// the earlier contact vertex) adds 0.1 lambda_f d / (fingertip regions) to the energy. An empty
+// region adds 0 and still counts in the mean, as the reference code's scatter_min does. Out per
+// invocation: (energy, object vertex as uint bits, 1 if it has a gradient, 0), dE/do, dE/dn: the
+// gradient flows through d only (the choices are piecewise constant). A fingertip farther than the
+// reach adds w reach and no gradient: it is not pulled (min(d, reach)).
 #include "geometry_params.glsl"
 layout(local_size_x = 64) in;
 layout(binding = 0) uniform samplerBuffer nearest_texels;

@@ -1,13 +1,12 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// First half of E_pull (SPEC.md): for one (init, frame, fingertip-region contact vertex h) per
-// invocation, its nearest posed object vertex o (ties to the lower index), whose normal is
-// n = R n_object, and q = (h - o) . n. The search is brute force over clusters of object
-// vertices: first the cluster whose posed bounding sphere is nearest, then every other cluster
-// whose sphere is not farther than the nearest vertex found. A skipped cluster cannot hold the
-// nearest vertex or a tie, so the result is the brute-force one; a margin far above float
-// rounding keeps the bound on the safe side. Out per invocation: (q, o's index as uint bits,
-// 0, 0), h - o, n.
+// First half of E_pull (docs/method.md): for one (init, frame, fingertip-region contact vertex h)
+// per invocation, its nearest posed object vertex o (ties to the lower index), whose normal is n =
+// R n_object, and q = (h - o) . n. The search is brute force over clusters of object vertices:
+// first the cluster whose posed bounding sphere is nearest, then every other cluster whose sphere
+// is not farther than the nearest vertex found. A skipped cluster cannot hold the nearest vertex or
+// a tie, so the result is the brute-force one; a margin far above float rounding keeps the bound on
+// the safe side. Out per invocation: (q, o's index as uint bits, 0, 0), h - o, n.
 #include "geometry_params.glsl"
 layout(local_size_x = 64) in;
 layout(binding = 0) uniform samplerBuffer posed_texels;  // vertex order

@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// E_push (SPEC.md) per posed object vertex: its 3 nearest contact vertices h_i (brute force,
+// E_push (docs/method.md) per posed object vertex: its 3 nearest contact vertices h_i (brute force,
 // ties to the lower index) with normals n_i, score = mean_i (o - h_i) . n_i, energy
 // 0.1 lambda_f relu(-score) / V. The neighbour choice is piecewise constant, so the gradient
 // flows through the score only: -(0.1 lambda_f / V) mean_i n_i where score <= 0 (where PyTorch's

@@ -23,7 +23,7 @@ layout(push_constant) uniform RasterParams {
   uint mode;
 } pc;
 
-// mask_loss_reduce: mode 0 is E_mask of SPEC.md, mode 1 the plain sum of (keep*S - ref)^2.
+// mask_loss_reduce: mode 0 is E_mask (docs/method.md), mode 1 the plain sum of (keep*S - ref)^2.
 const uint MODE_LOSS_NORMALIZED = 0u;
 
 // Linear invocation index over a 2D grid of workgroups (the grid is 2D only to respect the

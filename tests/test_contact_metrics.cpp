@@ -1,4 +1,5 @@
-// Contact sets, their IoU, SCA and the stable-grasp extraction (SPEC.md "Metrics", eq. 1).
+// Contact sets, their IoU, SCA and the stable-grasp extraction (docs/method.md, "Metrics",
+// eq. 1).
 #include <catch2/catch.hpp>
 #include <random>
 

@@ -366,7 +366,7 @@ TEST_CASE("COP weighs the physical terms of unstable segments on their own where
   };
   REQUIRE(settings.lambda_phys_unstable == 0.0f);  // the default: off in unstable segments
   const cop::CopResult apart = cop::run_cop(test::context(), t, settings);
-  settings.lambda_phys_unstable.reset();  // SPEC.md's: lambda_phys there too
+  settings.lambda_phys_unstable.reset();  // the paper's (docs/method.md): lambda_phys there too
   const cop::CopResult same = cop::run_cop(test::context(), t, settings);
   CHECK(physical(same, SegmentType::Unstable) > 0);
   CHECK(physical(apart, SegmentType::Unstable) == 0);
@@ -390,7 +390,7 @@ TEST_CASE("COP leaves fingertips far off the object unpulled in stable grasps", 
         for (const SolvedStart& st : r.segments[i].starts) sum += st.pull;
     return sum;
   };
-  settings.pull_reach_stable = 0;  // SPEC.md's E_pull
+  settings.pull_reach_stable = 0;  // the paper's E_pull (docs/method.md, "Energies")
   const cop::CopResult all = cop::run_cop(test::context(), t, settings);
   settings.pull_reach_stable = 0.001;
   const cop::CopResult near = cop::run_cop(test::context(), t, settings);
@@ -399,7 +399,7 @@ TEST_CASE("COP leaves fingertips far off the object unpulled in stable grasps", 
   CHECK(pull(near, SegmentType::Unstable) == pull(all, SegmentType::Unstable));
 }
 
-TEST_CASE("COP corrects the estimated hand in stable grasps, SPEC.md's layout one setting away",
+TEST_CASE("COP corrects the estimated hand in stable grasps, the paper's layout one setting away",
           "[cop]") {
   test::TempDir tmp;
   const hit::Bundle b = generated(tmp, "static:8,unstable:8,stable:8", 3);
@@ -513,9 +513,9 @@ TEST_CASE(
   const hit::Bundle b = generated(tmp, "static:12", 5);
   const cop::Timeline t = hit::timeline(b);
   cop::CopSettings settings = resting_object_settings();
-  // The generated mug is z up: SPEC.md's ten upright starts. With the resting faces' forty, on
-  // four 96-pixel frames an upside-down mug can fit the masks as well (the invariance test
-  // below runs them at full size).
+  // The generated mug is z up: the paper's ten upright starts (docs/method.md). With the
+  // resting faces' forty, on four 96-pixel frames an upside-down mug can fit the masks as well
+  // (the invariance test below runs them at full size).
   settings.static_starts = cop::StaticStarts::Paper;
   REQUIRE(settings.coarse_render_size == -1);  // the default: half the render size
   REQUIRE(settings.coarse_fraction == 0.75);

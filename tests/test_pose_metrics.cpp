@@ -1,6 +1,6 @@
-// SPEC.md's pose metrics on hand-computed cases: ADD of known pose errors, symmetry-aware ADD
-// of symmetric objects turned about their axes, rotation and translation errors, the diameter,
-// and the occlusion-aware IoU with ignored pixels.
+// The pose metrics of docs/method.md ("Metrics") on hand-computed cases: ADD of known pose
+// errors, symmetry-aware ADD of symmetric objects turned about their axes, rotation and
+// translation errors, the diameter, and the occlusion-aware IoU with ignored pixels.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
-// The region of interest of SPEC.md: the crop square, its intrinsics (checked by projecting
-// points and by rendering), and the target labels.
+// The region of interest of docs/method.md ("Crops and masks"): the crop square, its
+// intrinsics (checked by projecting points and by rendering), and the target labels.
 #include <catch2/catch.hpp>
 
 #include <random>

@@ -40,10 +40,11 @@ ObjectModel object_model(const Timeline& b) {
 bool propagates(Method m) { return m == Method::Cop; }
 
 // Mean IoUs closer than this fit the masks equally well: masks a pixel off at the contour move
-// an IoU by about that much. Over hitbench's 27 timelines at SPEC.md's settings, choosing by
-// preference within 0.01 (the starts' recorded IoUs and ADDs of 6a92747) would find 100 / 97.2
-// / 96.6 % of the static / unstable / stable segments against 97.1 / 94.4 / 89.7 % by IoU alone;
-// within 0.005, 97.1 / 97.2 / 89.7.
+// an IoU by about that much. Over hitbench's 27 timelines at the paper's settings
+// (docs/method.md, "Poses, optimiser and starts"), choosing by preference within 0.01 (the
+// starts' recorded IoUs and ADDs of 6a92747) would find 100 / 97.2 / 96.6 % of the static /
+// unstable / stable segments against 97.1 / 94.4 / 89.7 % by IoU alone; within 0.005, 97.1 /
+// 97.2 / 89.7.
 constexpr double kIouTie = 0.01;
 
 // (R / 256)^2: the blur is given at R = 256 and kept the same fraction of the crop.

@@ -1,6 +1,7 @@
 #pragma once
-// A timeline frame as the mask loss and the IoU see it (docs/method.md, "Crops"): its object
-// and occluder masks cropped to the R x R square about the object, and the crop's intrinsics.
+// A timeline frame as the mask loss and the IoU see it (docs/method.md, "Crops and masks"): its
+// object and occluder masks cropped to the R x R square about the object, and the crop's
+// intrinsics.
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>

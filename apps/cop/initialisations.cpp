@@ -14,7 +14,7 @@
 namespace copvk::cop {
 namespace {
 
-constexpr double kFallbackDepth = 0.5;  // metres, SPEC.md
+constexpr double kFallbackDepth = 0.5;  // metres (docs/method.md, "Poses, optimiser and starts")
 constexpr double kMinRaySpread = 2 * std::numbers::pi / 180;
 constexpr double kZUpAngle = 10 * std::numbers::pi / 180;
 

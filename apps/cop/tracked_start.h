@@ -1,10 +1,10 @@
 #pragma once
 // A stable grasp's start followed from a static segment through the unstable segment between
-// them by the object's masks alone. With SPEC.md's weights E_pull draws every fingertip onto
-// the object in an unstable segment, so its solution, and the start propagated from it into the
-// grasp, can be centimetres off where the masks still show where the object went: on a
-// generated mug the pick-up's solution ended 3.7 cm off and no start of the grasp came within
-// 3.5 cm of the truth.
+// them by the object's masks alone. With the paper's weights (docs/method.md, "Energies")
+// E_pull draws every fingertip onto the object in an unstable segment, so its solution, and the
+// start propagated from it into the grasp, can be centimetres off where the masks still show
+// where the object went: on a generated mug the pick-up's solution ended 3.7 cm off and no
+// start of the grasp came within 3.5 cm of the truth.
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <optional>

@@ -96,7 +96,7 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
       ->check(CLI::Range(0, 100000));
   cmd.add_option("--lr", s.learning_rate, "Adam's learning rate")->check(CLI::PositiveNumber);
   cmd.add_option("--frames", s.frames, "Frames sampled per segment");
-  cmd.add_option("--lambda-sg", s.lambda_sg, "Weight on E_SG (SPEC.md's is 1)")
+  cmd.add_option("--lambda-sg", s.lambda_sg, "Weight on E_SG (the paper's is 1)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-phys", s.lambda_phys, "Weight on E_push and E_pull (times 0.1)")
       ->check(CLI::NonNegativeNumber);
@@ -105,12 +105,12 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
                  "--paper-energies: --lambda-phys)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--paper-energies", o.paper_energies,
-               "SPEC.md's energies everywhere: E_push and E_pull at --lambda-phys in unstable "
+               "The paper's energies everywhere: E_push and E_pull at --lambda-phys in unstable "
                "segments too, E_pull without a reach, no hand correction (overrides "
                "--lambda-phys-unstable, the pull reaches and --correct-hand)");
   cmd.add_option("--correct-hand", o.correct_hand,
                  "Stable grasps: the object rigid in a hand whose estimated pose is corrected "
-                 "per frame (on), or a pose per frame held by E_SG alone (off; SPEC.md)");
+                 "per frame (on), or a pose per frame held by E_SG alone (off; the paper's)");
   cmd.add_option("--hand-prior", s.hand_prior.weight,
                  "Weight of the Gaussian prior on the hand's corrections")
       ->check(CLI::NonNegativeNumber);
@@ -122,11 +122,11 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
       ->check(CLI::PositiveNumber);
   cmd.add_option("--pull-reach-unstable", s.pull_reach_unstable,
                  "In unstable segments, fingertips farther than this off the object (metres) "
-                 "are not pulled onto it (0: no limit, SPEC.md's E_pull)")
+                 "are not pulled onto it (0: no limit, the paper's E_pull)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--pull-reach-stable", s.pull_reach_stable,
                  "In stable grasps, fingertips farther than this off the object (metres) are "
-                 "not pulled onto it (default 0.01; 0: no limit, SPEC.md's E_pull)")
+                 "not pulled onto it (default 0.01; 0: no limit, the paper's E_pull)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--lambda-smooth", s.lambda_smooth,
                  "HOMan's weight on the object's temporal smoothness (per m^2)")
@@ -144,7 +144,7 @@ void add_solver_options(CLI::App& cmd, SolverOptions& o) {
                  "neighbour, followed by the masks (on) or not (off)");
   cmd.add_option("--static-starts", o.static_starts,
                  "Static segments start on the mesh's likely resting faces, depth from the masks' "
-                 "size (resting), or with its z axis up, 0.5 m off (paper; SPEC.md)");
+                 "size (resting), or with its z axis up, 0.5 m off (the paper's)");
   cmd.add_option("--static-yaws", s.static_yaws,
                  "Turns about the world's up per resting orientation of a static start")
       ->check(CLI::Range(1, 64));

@@ -10,7 +10,7 @@ namespace copvk::cli {
 
 struct SolverOptions {
   cop::CopSettings settings;
-  bool paper_energies = false;  // SPEC.md's weights and terms in every segment type
+  bool paper_energies = false;  // the paper's weights and terms everywhere (docs/method.md)
   double hand_sigma_deg = 5;    // cop::HandCorrectionPrior::sigma_rad, in degrees
   std::string select = "iou", order = "circle", scale = "auto", into_unstable = "rest",
               unseen_hand = "fit", tracked_start = "on", static_starts = "resting",

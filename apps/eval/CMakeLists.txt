@@ -1,4 +1,4 @@
-# copvk_eval: SPEC.md's metrics of a run against its bundle (`copvk eval`).
+# copvk_eval: the metrics of docs/method.md ("Metrics") of a run against its bundle (`copvk eval`).
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json CONFIG REQUIRED)
 add_library(copvk_eval STATIC

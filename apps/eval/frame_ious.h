@@ -1,5 +1,5 @@
 #pragma once
-// SPEC.md's occlusion-aware IoU of predicted poses against a bundle's masks.
+// The occlusion-aware IoU (docs/method.md, "Metrics") of predicted poses against a bundle's masks.
 #include <optional>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// `copvk eval`: SPEC.md's metrics ("Metrics") of one run's poses per timeline segment.
+// `copvk eval`: the metrics of docs/method.md ("Metrics") of one run's poses per timeline segment.
 #include <array>
 #include <cstdint>
 #include <optional>

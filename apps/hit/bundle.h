@@ -57,7 +57,8 @@ struct Frame {
 struct GroundTruthHand {
   std::size_t vertex_count = 0;
   std::vector<float> vertices;  // F x V x 3, camera frame, metres
-  // F lists of hand vertices in contact with the object (SPEC.md's 1 cm rule), or empty.
+  // F lists of hand vertices in contact with the object (the 1 cm rule of docs/method.md,
+  // "Metrics"), or empty.
   std::vector<std::vector<std::uint32_t>> contacts;
 };
 

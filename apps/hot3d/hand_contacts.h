@@ -1,6 +1,6 @@
 #pragma once
 // The sample's UmeTrack hands posed in the world, and their in-contact sets with an object
-// (SPEC.md's 1 cm rule, copvk/optim/contact_metrics.h).
+// (the 1 cm rule of docs/method.md, "Metrics"; copvk/optim/contact_metrics.h).
 #include <array>
 #include <map>
 #include <optional>

@@ -30,7 +30,7 @@ constexpr std::uint32_t kGroup = 64;        // local_size_x of the geometry shad
 constexpr std::uint32_t kPoseTexels = 4;    // POSE_TEXELS
 constexpr std::uint32_t kPullTexels = 3;    // vec4 per pull_energy and pull_nearest invocation
 constexpr std::uint32_t kClusterSize = 32;  // object vertices per cluster of E_pull's search
-constexpr float kPhysicalWeight = 0.1f;     // SPEC.md: E_push and E_pull weights
+constexpr float kPhysicalWeight = 0.1f;     // the paper's E_push and E_pull weights
 constexpr VkFormat kF4 = VK_FORMAT_R32G32B32A32_SFLOAT, kU1 = VK_FORMAT_R32_UINT;
 
 void check_finite(std::span<const float> values, const std::string& what, std::size_t group) {

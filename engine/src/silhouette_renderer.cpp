@@ -40,7 +40,7 @@ constexpr std::uint32_t kMaxTileRowsWork = 16384;  // tiles one binning invocati
 constexpr std::uint32_t kMaxIncidencePiece = 2048;
 constexpr std::uint32_t kViewFloats = 24;
 constexpr std::uint32_t kRankedListLength = 1024;  // mirrors shaders/list_order.glsl
-constexpr float kCutoffProbability = 1e-4f;        // SPEC.md: outside faces below this are skipped
+constexpr float kCutoffProbability = 1e-4f;        // outside faces below it are skipped (method.md)
 
 enum class Job { Forward, MaskLoss, GradImage };
 

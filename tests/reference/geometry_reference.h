@@ -1,7 +1,7 @@
 #pragma once
-// Double-precision brute-force reference of E_SG, E_push and E_pull (SPEC.md "Energies per
-// frame"), straight from the definitions: E_SG over all T x T frame pairs, nearest neighbours by
-// full sorts. The test oracle for the GPU, nothing else.
+// Double-precision brute-force reference of E_SG, E_push and E_pull (docs/method.md,
+// "Energies"), straight from the definitions: E_SG over all T x T frame pairs, nearest
+// neighbours by full sorts. The test oracle for the GPU, nothing else.
 #include <cmath>
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The hand-object energies of a hand segment (SPEC.md "Energies per frame"): E_SG, E_push and
+// The hand-object energies of a hand segment (docs/method.md, "Energies"): E_SG, E_push and
 // E_pull with their gradients, for K initialisations x T frames in one call, on the GPU.
 #include <array>
 #include <cstdint>
@@ -27,15 +27,15 @@ struct HandContacts {
 };
 
 struct GeometryTerms {
-  bool stable_grasp = true;  // E_SG (SPEC.md: off in unstable segments by default)
+  bool stable_grasp = true;  // E_SG (docs/method.md: off in unstable segments by default)
   bool push = true;
   bool pull = true;
-  // Multipliers on top of SPEC.md's weights (1 for E_SG, 0.1 for E_push and E_pull), applied
+  // Multipliers on top of the paper's weights (1 for E_SG, 0.1 for E_push and E_pull), applied
   // to the energies and their gradients alike.
   float stable_grasp_weight = 1.0f;
   float physical_weight = 1.0f;  // E_push and E_pull
   // A fingertip region adds min(d, pull_reach) to E_pull (metres): one farther off the object
-  // than this is not pulled onto it. Infinity is SPEC.md's E_pull.
+  // than this is not pulled onto it. Infinity is the paper's E_pull.
   float pull_reach = std::numeric_limits<float>::infinity();
 };
 

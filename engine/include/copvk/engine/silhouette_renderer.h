@@ -35,7 +35,7 @@ std::vector<double> object_frame_gradients(const View& view, std::span<const flo
 enum class Label : std::uint8_t { Background = 0, Object = 1, Ignored = 2 };
 
 enum class MaskLossKind {
-  Normalized,    // SPEC.md E_mask = min(100, sum (keep*S - ref)^2 / (sum ref + 1e-7))
+  Normalized,    // E_mask (docs/method.md) = min(100, sum (keep*S - ref)^2 / (sum ref + 1e-7))
   SumOfSquares,  // sum (keep*S - ref)^2
 };
 
@@ -78,7 +78,7 @@ struct RenderStats {
   std::vector<std::pair<std::string, double>> gpu_ms;  // per shader, summed over chunks
 };
 
-// Batched soft-silhouette renderer of one triangle mesh (SPEC.md "Soft silhouette"):
+// Batched soft-silhouette renderer of one triangle mesh (docs/method.md, "Soft silhouette"):
 // S(p) = 1 - prod_f (1 - sigmoid(-d_f(p) / sigma)), with its exact gradient, on the GPU.
 class SilhouetteRenderer {
  public:

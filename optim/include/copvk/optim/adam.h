@@ -1,6 +1,7 @@
 #pragma once
-// Adam (Kingma and Ba, 2015) with SPEC.md's settings: learning rate 1e-2, no schedule; a
-// non-finite gradient entry is zeroed before the update, as the authors' code does.
+// Adam (Kingma and Ba, 2015) with the paper's settings (docs/method.md, "Poses, optimiser and
+// starts"): learning rate 1e-2, no schedule; a non-finite gradient entry is zeroed before the
+// update, as the authors' code does.
 #include <Eigen/Core>
 #include <cstddef>
 

@@ -1,6 +1,7 @@
 #pragma once
-// Hand-object contact metrics of SPEC.md ("Metrics"): in-contact sets, their IoU, the stable
-// contact agreement (SCA) over a segment, and the paper's stable-grasp extraction (eq. 1).
+// Hand-object contact metrics of docs/method.md ("Metrics"): in-contact sets, their IoU, the
+// stable contact agreement (SCA) over a segment, and the paper's stable-grasp extraction
+// (eq. 1).
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -11,7 +12,8 @@ namespace copvk {
 
 using ContactSet = std::vector<std::uint32_t>;  // hand vertex indices, ascending
 
-// SPEC.md: hand vertices within 1 cm of the object surface, penetration included.
+// docs/method.md, "Metrics": hand vertices within 1 cm of the object surface, penetration
+// included.
 constexpr double kContactDistance = 0.01;
 
 // Hand vertices (xyz, the object's frame and units of `object`) whose signed distance to the
@@ -20,8 +22,8 @@ constexpr double kContactDistance = 0.01;
 ContactSet contact_set(const MeshDistance& object, std::span<const double> hand_vertices,
                        double threshold = kContactDistance);
 
-// |a ∩ b| / |a ∪ b| of two ascending sets; 0 when either is empty (SPEC.md's empty-set rule:
-// an empty set gives a zero row and column, the diagonal included).
+// |a ∩ b| / |a ∪ b| of two ascending sets; 0 when either is empty (the empty-set rule of
+// docs/method.md, "Metrics": an empty set gives a zero row and column, the diagonal included).
 double contact_iou(const ContactSet& a, const ContactSet& b);
 
 // SCA: the mean of the T x T matrix of contact_iou, diagonal included.

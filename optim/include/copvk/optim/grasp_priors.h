@@ -1,7 +1,7 @@
 #pragma once
-// Object-in-hand priors that initialise stable grasps (SPEC.md, "Parameters, optimiser,
-// initialisations"): ground-truth T_hand_from_object clustered by k-means on axis-angle, as
-// the authors did, and, for categories without priors, rotations spread evenly over SO(3).
+// Object-in-hand priors that initialise stable grasps (docs/method.md, "Poses, optimiser and
+// starts"): ground-truth T_hand_from_object clustered by k-means on axis-angle, as the authors
+// did, and, for categories without priors, rotations spread evenly over SO(3).
 #include <Eigen/Core>
 #include <cstddef>
 #include <span>

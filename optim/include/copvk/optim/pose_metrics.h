@@ -1,6 +1,6 @@
 #pragma once
-// Object pose metrics of SPEC.md ("Metrics"): ADD and its symmetry-aware form, rotation and
-// translation errors, the object's diameter, and the occlusion-aware mask IoU.
+// Object pose metrics of docs/method.md ("Metrics"): ADD and its symmetry-aware form, rotation
+// and translation errors, the object's diameter, and the occlusion-aware mask IoU.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
@@ -41,8 +41,9 @@ PoseError pose_error(const Eigen::Isometry3d& T_gt, const Eigen::Isometry3d& T_p
                      std::span<const Eigen::Vector3d> points,
                      std::span<const Eigen::Isometry3d> symmetries);
 
-// SPEC.md's IoU of one crop: |keep S^ n ref| / |keep S^ u ref| with S^ = silhouette > 0.5,
-// `labels` values of copvk::Label (engine/silhouette_renderer.h). None when the union is empty.
+// The IoU of one crop (docs/method.md, "Metrics"): |keep S^ n ref| / |keep S^ u ref| with
+// S^ = silhouette > 0.5, `labels` values of copvk::Label (engine/silhouette_renderer.h). None
+// when the union is empty.
 std::optional<double> occlusion_aware_iou(std::span<const float> silhouette,
                                           std::span<const std::uint8_t> labels);
 

@@ -1,9 +1,9 @@
 #pragma once
-// The parameters of one initialisation of a segment (SPEC.md "Parameters"): rotations as 6D
-// vectors, translations in metres, either one pose shared by the segment's T frames (static
-// segments, the Rigid baseline), one per frame (stable and unstable segments), or one shared
-// pose with a correction of the hand's pose per frame (stable grasps of a noisy hand), and the
-// object scale, optimised or held.
+// The parameters of one initialisation of a segment (docs/method.md, "Poses, optimiser and
+// starts"): rotations as 6D vectors, translations in metres, either one pose shared by the
+// segment's T frames (static segments, the Rigid baseline), one per frame (stable and unstable
+// segments), or one shared pose with a correction of the hand's pose per frame (stable grasps
+// of a noisy hand), and the object scale, optimised or held.
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>

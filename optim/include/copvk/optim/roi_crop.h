@@ -1,6 +1,6 @@
 #pragma once
-// The per-frame region of interest (SPEC.md "Region of interest and masks"): the tight box of
-// the object mask made square with side 1.8 max(w, h) about its centre, cropped and resized to
+// The per-frame region of interest (docs/method.md, "Crops and masks"): the tight box of the
+// object mask made square with side 1.8 max(w, h) about its centre, cropped and resized to
 // R x R by nearest-neighbour sampling; crop pixels outside the image are ignored.
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,7 @@
 #pragma once
-// SPEC.md's rotation parameters: the first two rows of R, rebuilt by Gram-Schmidt (as PyTorch3D's
-// rotation_6d_to_matrix): b1 = a1 / |a1|, b2 = the unit part of a2 orthogonal to b1,
-// b3 = b1 x b2, R = rows (b1, b2, b3).
+// The paper's rotation parameters (docs/method.md, "Poses, optimiser and starts"): the first
+// two rows of R, rebuilt by Gram-Schmidt (as PyTorch3D's rotation_6d_to_matrix):
+// b1 = a1 / |a1|, b2 = the unit part of a2 orthogonal to b1, b3 = b1 x b2, R = rows (b1, b2, b3).
 #include <Eigen/Core>
 
 namespace copvk {

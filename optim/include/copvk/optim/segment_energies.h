@@ -1,6 +1,6 @@
 #pragma once
-// Every energy of one timeline segment (SPEC.md "Energies per frame") for K initialisations x
-// T frames in one call, with gradients per pose parameter: E_mask through the soft-silhouette
+// Every energy of one timeline segment (docs/method.md, "Energies") for K initialisations x T
+// frames in one call, with gradients per pose parameter: E_mask through the soft-silhouette
 // renderer and E_SG, E_push, E_pull through the hand-object energies, both on the GPU, chained
 // on the host to each (k, t) pose and the per-init scale.
 #include <array>
@@ -32,7 +32,8 @@ struct SegmentFrames {
   std::vector<Intrinsics> crop_intrinsics;                 // T, of each frame's R x R crop
   std::vector<std::uint8_t> labels;                        // T x R x R values of Label
   // Contact vertices in the same frame as the poses, for hand segments; its frame weights
-  // lambda_f are taken from the crops' focal lengths (SPEC.md), so they need not be set.
+  // lambda_f are taken from the crops' focal lengths (docs/method.md, "Energies"), so they need
+  // not be set.
   std::optional<HandContacts> hand;
 };
 
@@ -70,7 +71,8 @@ class SegmentEnergies {
   SegmentEvaluation evaluate(std::span<const std::array<float, 16>> poses,
                              std::span<const float> scales, const SegmentWeights& weights = {},
                              std::span<const std::array<float, 16>> geometry_poses = {});
-  // K x T: SPEC.md's occlusion-aware IoU of each view (S > 0.5 against its crop's labels).
+  // K x T: the occlusion-aware IoU of each view (docs/method.md, "Metrics"; S > 0.5 against
+  // its crop's labels).
   std::vector<double> ious(std::span<const std::array<float, 16>> poses,
                            std::span<const float> scales);
 

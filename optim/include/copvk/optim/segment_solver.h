@@ -1,6 +1,7 @@
 #pragma once
-// One segment's optimisation (SPEC.md "Parameters, optimiser"): every initialisation's
-// parameters updated by Adam from one batched evaluation of all energies per step.
+// One segment's optimisation (docs/method.md, "Poses, optimiser and starts"): every
+// initialisation's parameters updated by Adam from one batched evaluation of all energies per
+// step.
 #include <Eigen/Geometry>
 #include <functional>
 #include <optional>
@@ -73,10 +74,10 @@ struct SolvedStart {
 };
 
 // Coarse to fine in render size: the first `steps` steps evaluate on `energies`, the same
-// segment set at a lower render size R_c. The crop's focal length, and so SPEC.md's frame weight
-// lambda_f on the geometric terms, shrinks with R_c; `geometry_scale` = R / R_c gives them their
-// full-size weight back, and `sigma_scale` = (R_c / R)^2 keeps the blur the same fraction of the
-// crop.
+// segment set at a lower render size R_c. The crop's focal length, and so the frame weight
+// lambda_f on the geometric terms (docs/method.md, "Energies"), shrinks with R_c;
+// `geometry_scale` = R / R_c gives them their full-size weight back, and `sigma_scale` =
+// (R_c / R)^2 keeps the blur the same fraction of the crop.
 struct CoarseStage {
   SegmentEnergies* energies = nullptr;
   int steps = 0;

@@ -37,13 +37,13 @@ std::vector<double> pose_umetrack(const UmeTrackModel& model, std::span<const do
 // The triangles, wound outwards for the given side.
 std::vector<std::uint32_t> umetrack_triangles(const UmeTrackModel& model, bool right_hand);
 
-// Contact regions in SPEC.md's layout (thumb, index, middle, ring, pinky fingertip pads, then
-// the distal palm under the index and middle fingers, under the ring and pinky fingers, and the
-// proximal palm), derived from the model since UmeTrack ships none: a pad is the vertices bound
-// mostly to a finger's last bone whose rest normals face the way that bone's joint flexes it; the
-// palm areas are the palm-bound vertices whose normals face the palm's side (the way the fingers
-// flex), split at 60 % of the palm's length and between the middle and ring fingers. The same
-// indices serve both sides.
+// Contact regions in the layout of docs/method.md, "Energies" (thumb, index, middle, ring,
+// pinky fingertip pads, then the distal palm under the index and middle fingers, under the ring
+// and pinky fingers, and the proximal palm), derived from the model since UmeTrack ships none:
+// a pad is the vertices bound mostly to a finger's last bone whose rest normals face the way
+// that bone's joint flexes it; the palm areas are the palm-bound vertices whose normals face the
+// palm's side (the way the fingers flex), split at 60 % of the palm's length and between the
+// middle and ring fingers. The same indices serve both sides.
 std::vector<std::vector<std::uint32_t>> umetrack_contact_regions(const UmeTrackModel& model);
 
 // The posed hand in the frame `T_world_from_wrist` maps into, as every hand model gives it.

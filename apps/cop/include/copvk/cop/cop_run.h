@@ -1,8 +1,8 @@
 #pragma once
-// COP along a whole timeline (paper section 4, SPEC.md): each segment solved with its type's
-// parameters, energies and initialisations, all initialisations in one batch, and the best
-// pose propagated into the next segment in the authors' visiting order; and the baselines the
-// paper compares with, on the same initialisations.
+// COP along a whole timeline (paper section 4, docs/method.md): each segment solved with its
+// type's parameters, energies and initialisations, all initialisations in one batch, and the
+// best pose propagated into the next segment in the authors' visiting order; and the baselines
+// the paper compares with, on the same initialisations.
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -54,20 +54,21 @@ struct CopSettings {
   double learning_rate = 1e-2;
   std::size_t frames = 30;  // sampled per segment
   float lambda_sg = 1, lambda_phys = 1;
-  // E_push and E_pull's weight in unstable segments (unset: lambda_phys, SPEC.md's). E_pull
-  // draws all five fingertips onto the object, which an unstable contact does not hold: at the
-  // truth of the generated timelines they are 1.7 cm off the surface there on average, 0.4 cm
-  // in stable grasps (`copvk grasps`, docs/benchmarks.md). 0 by default: on the independent
-  // generator's dev_hits unstable ADD@10 % is 100 % without them, 66.7 % with E_pull limited to
-  // 1 cm (pull_reach_unstable), 0 % with SPEC.md's.
+  // E_push and E_pull's weight in unstable segments (unset: lambda_phys, the paper's weight;
+  // docs/method.md, "Energies"). E_pull draws all five fingertips onto the object, which an
+  // unstable contact does not hold: at the truth of the generated timelines they are 1.7 cm off
+  // the surface there on average, 0.4 cm in stable grasps (`copvk grasps`, docs/benchmarks.md).
+  // 0 by default: on the independent generator's dev_hits unstable ADD@10 % is 100 % without
+  // them, 66.7 % with E_pull limited to 1 cm (pull_reach_unstable), 0 % with the paper's.
   std::optional<float> lambda_phys_unstable = 0.0f;
   // In unstable segments a fingertip farther than this off the object (metres) is not pulled
-  // onto it (GeometryTerms::pull_reach; 0: no limit, SPEC.md's E_pull).
+  // onto it (GeometryTerms::pull_reach; 0: no limit, the paper's E_pull, docs/method.md,
+  // "Energies").
   double pull_reach_unstable = 0;
-  // The same in stable grasps, where fingers may be held off the object (0: SPEC.md's E_pull).
-  // 1 cm: on generated UmeTrack grasps with fingers held off, stable ADD@10 % 91.7 % against
-  // 75 % with SPEC.md's; with every finger on, copvk's hand 100 % either way, dev_hits 100 %
-  // either way (docs/benchmarks.md).
+  // The same in stable grasps, where fingers may be held off the object (0: the paper's
+  // E_pull). 1 cm: on generated UmeTrack grasps with fingers held off, stable ADD@10 % 91.7 %
+  // against 75 % with the paper's; with every finger on, copvk's hand 100 % either way,
+  // dev_hits 100 % either way (docs/benchmarks.md).
   double pull_reach_stable = 0.01;
   Select select = Select::Iou;
   Order order = Order::Circle;
@@ -79,27 +80,29 @@ struct CopSettings {
   int mask_fit_iterations = 50;  // per frame, for both
   bool unstable_sg = false;      // E_SG in unstable segments too (the released code's behaviour)
   // Stable grasps: the object rigid in the hand, the hand's estimated pose corrected per frame
-  // within hand_prior (PoseLayout::CorrectedHand; COP and its variants with E_SG). Off:
-  // SPEC.md's pose per frame held together by E_SG alone.
+  // within hand_prior (PoseLayout::CorrectedHand; COP and its variants with E_SG). Off: the
+  // paper's pose per frame held together by E_SG alone (docs/method.md, "Poses, optimiser and
+  // starts").
   bool correct_hand = true;
   HandCorrectionPrior hand_prior;
   // Static segments start from the mesh's likely resting faces (or object.up), each at
-  // static_yaws turns about the world's up; Paper is SPEC.md's z-up mesh at the same yaws
-  // (cop/initialisations.h).
+  // static_yaws turns about the world's up; Paper is the paper's z-up mesh at the same yaws
+  // (cop/initialisations.h; docs/method.md, "Poses, optimiser and starts").
   StaticStarts static_starts = StaticStarts::Resting;
   std::size_t static_yaws = 10;
   int render_size = 256;
   // The soft silhouette's blur in px^2 at R = 256, scaled by (R / 256)^2 so that it is the
-  // same fraction of the crop at any R: from SPEC.md's 1.64 at the first step down to
-  // sigma_end at the last (SegmentSolver's coarse-to-fine schedule).
+  // same fraction of the crop at any R: from 1.64, the blur of docs/method.md ("Soft
+  // silhouette"), at the first step down to sigma_end at the last (SegmentSolver's
+  // coarse-to-fine schedule).
   float sigma_start_256 = 1.64f, sigma_end_256 = 0.1f;
   // Auto: held at 1 where the timeline's object is the instance itself
   // (ObjectTemplate::is_instance), optimised otherwise.
   ScaleMode scale = ScaleMode::Auto;
   const GraspPriors* priors = nullptr;
   // Stable grasps of a category without priors start from this many rotations spread over
-  // SO(3) about the palm (SPEC.md: 10). On the HOT3D sample's mouse 10 and 32 end 6.3 cm off,
-  // 64 at 0.27 cm (docs/benchmarks.md).
+  // SO(3) about the palm (the paper: 10; docs/method.md, "Poses, optimiser and starts"). On the
+  // HOT3D sample's mouse 10 and 32 end 6.3 cm off, 64 at 0.27 cm (docs/benchmarks.md).
   std::size_t spread_starts = 64;
   // After this fraction of the steps only the `keep` starts with the highest mean IoU go on
   // (keep 0: all of them run every step).

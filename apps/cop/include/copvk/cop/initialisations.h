@@ -1,6 +1,7 @@
 #pragma once
-// The initialisations of each segment type (SPEC.md "initialisations") and the propagated one
-// that carries a solved segment's pose into the next (SPEC.md "Propagation").
+// The initialisations of each segment type (docs/method.md, "Poses, optimiser and starts") and
+// the propagated one that carries a solved segment's pose into the next (docs/method.md,
+// "Propagation").
 #include <Eigen/Geometry>
 #include <optional>
 #include <span>
@@ -22,14 +23,14 @@ double mean_silhouette_area(std::span<const float> vertices);
 // When they are too close to parallel (under 2 degrees apart) or meet behind a camera: along
 // the mean ray from the mean camera centre, at the depth where an object of `silhouette_area`
 // (m^2; mean_silhouette_area) covers as many pixels as the largest of the masks, or 0.5 m
-// (SPEC.md) where silhouette_area is 0.
+// (the paper's; docs/method.md, "Poses, optimiser and starts") where silhouette_area is 0.
 Eigen::Vector3d triangulate_mask_rays(const Timeline& timeline, const SegmentInput& input,
                                       double silhouette_area = 0);
 
 // How static segments start: the object on each of its likely resting faces (from the mesh,
 // whatever its frame), its depth from the masks' size where the rays do not triangulate; or
-// SPEC.md's way: upright with its z axis along the world's (which assumes a z-up mesh), 0.5 m
-// away where the rays do not triangulate.
+// the paper's way (docs/method.md, "Poses, optimiser and starts"): upright with its z axis
+// along the world's (which assumes a z-up mesh), 0.5 m away where the rays do not triangulate.
 enum class StaticStarts { Resting, Paper };
 
 // An orientation R_world_from_object the object may rest in, up to a turn about the world's up.
@@ -52,7 +53,8 @@ std::vector<RestingOrientation> resting_orientations(
 // Static: each orientation at `yaws` turns 2 pi i / yaws about the world's up, the object's
 // centre at the triangulated point (triangulate_mask_rays with `silhouette_area`). Where the
 // masks cannot choose (cop::choose_start), the mesh's own z up wins (the CAD convention of
-// EPIC-HIT's templates, SPEC.md's assumption), then the steadier face.
+// EPIC-HIT's templates, the paper's assumption; docs/method.md, "Poses, optimiser and
+// starts"), then the steadier face.
 std::vector<SegmentStart> static_starts(const Timeline& timeline, const SegmentInput& input,
                                         const std::vector<RestingOrientation>& orientations,
                                         const Eigen::Vector3d& object_centre, double scale,

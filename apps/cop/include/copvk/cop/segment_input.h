@@ -1,8 +1,8 @@
 #pragma once
-// What one timeline segment gives the optimiser: its sampled frames (SPEC.md: 30 sampled
-// linearly over the frames with an object mask and, in hand segments, the hand), their crops,
-// the cameras into the segment's frame (world for static segments, hand for hand segments) and
-// the hand's contact vertices in that frame.
+// What one timeline segment gives the optimiser: its sampled frames (docs/method.md, "Poses,
+// optimiser and starts": 30 sampled linearly over the frames with an object mask and, in hand
+// segments, the hand), their crops, the cameras into the segment's frame (world for static
+// segments, hand for hand segments) and the hand's contact vertices in that frame.
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <vector>
