@@ -54,9 +54,68 @@ float cutoff_distance(float sigma_px) {
   return sigma_px * std::log((1.0f - kCutoffProbability) / kCutoffProbability);
 }
 
+// One chunk of a call: its views and what is asked of them, and what binning found.
+struct Chunk {
+  Job job = Job::Forward;
+  std::span<const View> views;
+  const MaskTargets::Packed* targets = nullptr;
+  std::span<const float> grad_image;  // the whole call's
+  MaskLossKind kind = MaskLossKind::Normalized;
+  bool want_silhouettes = false;
+  std::size_t first = 0;  // the chunk's first view in the call
+  std::uint32_t n = 0, tiles = 0, face_slots = 0;
+  std::size_t px = 0;
+  RasterParams p{};
+  std::size_t entries = 0, max_list = 0;
+  std::uint32_t passes = 1;
+  bool fused = false;  // the mask loss's forward and backward in one pass
+};
+
 }  // namespace
 
 struct SilhouetteRenderer::Impl {
+  // A buffer one stage writes per chunk, grown to what a chunk needs and kept for the next.
+  struct Scratch {
+    MemoryUse use;
+    Buffer buffer;
+    explicit Scratch(MemoryUse u) : use(u) {}
+  };
+
+  // Each stage's buffers. Binning: the views, the projected vertices, each face's setup and tile
+  // rectangle, the per-tile and per-(face, k) pair counts scanned into offsets, and the totals the
+  // host reads back (pairs, longest list).
+  struct ScanScratch {
+    Scratch sums{MemoryUse::Device}, maxima{MemoryUse::Device};
+  };
+  struct BinScratch {
+    Scratch views{MemoryUse::Upload}, projected{MemoryUse::Device}, face_data{MemoryUse::Device},
+        face_rect{MemoryUse::Device}, tile_offset{MemoryUse::Device},
+        entry_offset{MemoryUse::Device}, totals{MemoryUse::Readback};
+    ScanScratch entry_scan, tile_scan;
+  };
+  // Ordering: every tile's list of (face, k) entries filled, sorted by face, and the tiles with a
+  // non-empty (and a long) list for the indirect dispatches.
+  struct OrderScratch {
+    Scratch tile_cursor{MemoryUse::Device}, tile_list{MemoryUse::Device},
+        tile_keys{MemoryUse::Device}, active_tiles{MemoryUse::Device},
+        dispatch_args{MemoryUse::Device}, long_tiles{MemoryUse::Device},
+        long_dispatch_args{MemoryUse::Device};
+  };
+  // Raster: 1 - S per pixel, the packed labels and per-tile loss partials, the per-image gradient
+  // scale of the fused pass, the silhouettes read back, and dL/dS given by the caller.
+  struct RasterScratch {
+    Scratch transmit{MemoryUse::Device}, labels{MemoryUse::Upload},
+        tile_partials{MemoryUse::Upload}, image_scale{MemoryUse::Upload},
+        silhouettes{MemoryUse::Readback}, grad_image{MemoryUse::Upload};
+  };
+  // Gradients: the losses, per-entry, per-(face, k) and per-piece gradients, the vertex gradients
+  // read back, and the backward pass's subgroup check.
+  struct GradientScratch {
+    Scratch image_loss{MemoryUse::Readback}, entry_grad{MemoryUse::Device},
+        face_grad{MemoryUse::Device}, piece_grad{MemoryUse::Device},
+        vertex_grad{MemoryUse::Readback}, status{MemoryUse::Readback};
+  };
+
   const Context& ctx;
   RenderSettings settings;
   std::uint32_t nv, nf;
@@ -71,13 +130,18 @@ struct SilhouetteRenderer::Impl {
   Buffer vertices, faces, pieces, incidence, vertex_pieces;
 
   ComputePipeline project, face_setup, bin_count, bin_fill, bin_sort_step, bin_order, scan_reduce,
-      scan_blocks, scan_apply, loss_reduce, face_gradients, vertex_gradients, dispatch_args;
-  std::map<std::pair<std::string, std::vector<std::uint32_t>>, std::unique_ptr<ComputePipeline>>
-      variants;
+      scan_blocks, scan_apply, loss_reduce, face_gradients, vertex_gradients, dispatch_args,
+      tile_classify;
+  // The raster shaders specialised by their variant flags (constants 13, 14, ...), each made on
+  // first use and kept.
+  using Variants = std::map<std::vector<std::uint32_t>, std::unique_ptr<ComputePipeline>>;
+  Variants forward_variants, fused_variants, backward_variants;
   CommandStream stream;
 
-  // Per-chunk buffers, grown on demand and kept.
-  std::map<std::string, Buffer> pool;
+  BinScratch bin_scratch;
+  OrderScratch order_scratch;
+  RasterScratch raster_scratch;
+  GradientScratch gradient_scratch;
 
   Impl(const Context& c, std::span<const float> v, std::span<const std::uint32_t> f,
        const RenderSettings& s)
@@ -112,6 +176,7 @@ struct SilhouetteRenderer::Impl {
         vertex_gradients(c, "vertex_gradients", sizeof(RasterParams), spec,
                          {{0, kU4}, {1, kU1}, {2, kU1}, {3, kF2}, {5, kF4}, {6, kF4}, {8, kF4}}),
         dispatch_args(c, "dispatch_args", sizeof(std::uint32_t), spec),
+        tile_classify(c, "tile_classify", sizeof(RasterParams), spec, {{0, kU1}}),
         stream(c, s.timestamps) {
     vertices = Buffer(c, std::size_t(nv) * 16, MemoryUse::Upload);
     for (std::uint32_t i = 0; i < nv; ++i) {
@@ -136,11 +201,10 @@ struct SilhouetteRenderer::Impl {
     return b;
   }
 
-  // A raster shader specialised with constants 13, 14, ... (its variant flags); made on first
-  // use and kept.
-  const ComputePipeline& variant(const std::string& shader, const std::vector<std::uint32_t>& flags,
+  const ComputePipeline& variant(Variants& made, const char* shader,
+                                 const std::vector<std::uint32_t>& flags,
                                  const TexelFormats& texels) {
-    auto& slot = variants[{shader, flags}];
+    auto& slot = made[flags];
     if (!slot) {
       auto constants = spec;
       constants.insert(constants.end(), flags.begin(), flags.end());
@@ -150,23 +214,22 @@ struct SilhouetteRenderer::Impl {
     return *slot;
   }
   const ComputePipeline& raster_forward(bool first_pass, bool with_loss) {
-    return variant("raster_forward", {first_pass, with_loss},
+    return variant(forward_variants, "raster_forward", {first_pass, with_loss},
                    {{0, kU1}, {1, kF4}, {3, kU1}, {5, kU1}});
   }
   const ComputePipeline& raster_fused(bool store_silhouette) {
-    return variant("raster_fused", {store_silhouette},
+    return variant(fused_variants, "raster_fused", {store_silhouette},
                    {{0, kU1}, {1, kF4}, {3, kU1}, {5, kF1}, {8, kU1}});
   }
   const ComputePipeline& raster_backward(bool grad_from_image) {
-    return variant("raster_backward", {grad_from_image},
+    return variant(backward_variants, "raster_backward", {grad_from_image},
                    {{0, kU1}, {1, kF4}, {2, kF1}, {3, kU1}, {4, kF4}, {5, kF1}, {8, kU1}});
   }
-  const ComputePipeline& tile_classify() { return variant("tile_classify", {}, {{0, kU1}}); }
 
-  const Buffer& buffer(const std::string& name, std::size_t bytes, MemoryUse use) {
-    Buffer& b = pool[name];
-    if (b.size() < bytes || !b.handle()) b = Buffer(ctx, std::max<std::size_t>(bytes, 4), use);
-    return b;
+  const Buffer& grown(Scratch& s, std::size_t bytes) {
+    if (s.buffer.size() < bytes || !s.buffer.handle())
+      s.buffer = Buffer(ctx, std::max<std::size_t>(bytes, 4), s.use);
+    return s.buffer;
   }
 
   std::uint32_t pixels() const { return settings.width * settings.height; }
@@ -205,12 +268,10 @@ struct SilhouetteRenderer::Impl {
   }
 
   void scan(const Buffer& data, std::uint32_t n, std::uint32_t result_index, const Buffer& results,
-            const std::string& tag) {
+            ScanScratch& scratch) {
     ScanParams sp{n, div_up(n, kScanBlock), result_index};
-    const Buffer& sums =
-        buffer(tag + ".block_sums", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
-    const Buffer& maxima =
-        buffer(tag + ".block_max", std::size_t(sp.n_blocks) * 4, MemoryUse::Device);
+    const Buffer& sums = grown(scratch.sums, std::size_t(sp.n_blocks) * 4);
+    const Buffer& maxima = grown(scratch.maxima, std::size_t(sp.n_blocks) * 4);
     dispatch_threads(scan_reduce, {&data, &sums, &maxima}, &sp,
                      std::uint64_t(sp.n_blocks) * kThreads, kThreads);
     stream.dispatch(scan_blocks, {&sums, &maxima, &data, &results}, &sp, 1);
@@ -281,8 +342,15 @@ struct SilhouetteRenderer::Impl {
          std::max<std::size_t>(1, texel_limit / per_image_texels())});
     for (std::size_t first = 0; first < B;) {
       std::size_t n = std::min(chunk, B - first);
-      if (run_chunk(job, views.subspan(first, n), targets, grad_image, kind, want_silhouettes,
-                    first, out)) {
+      Chunk c;
+      c.job = job;
+      c.views = views.subspan(first, n);
+      c.targets = targets;
+      c.grad_image = grad_image;
+      c.kind = kind;
+      c.want_silhouettes = want_silhouettes;
+      c.first = first;
+      if (run_chunk(c, out)) {
         first += n;
         ++stats.chunks;
       } else if (n > 1) {
@@ -335,203 +403,215 @@ struct SilhouetteRenderer::Impl {
     return 2.0f / (float(object_pixels) + 1e-7f);
   }
 
-  // Entry gradients -> per (face, k) -> per vertex piece -> per camera-frame vertex; with
-  // `clamp`, images whose E_mask is clamped at 100 get zero gradients.
-  void record_vertex_gradients(RasterParams p, std::uint32_t n, std::uint32_t face_slots,
-                               const Buffer& entry_grad, const Buffer& image_loss,
-                               const Buffer& projected, const Buffer& view_buf,
-                               const Buffer& grad_out, bool clamp) {
-    const Buffer& face_grad = buffer("face_grad", std::size_t(face_slots) * 24, MemoryUse::Device);
-    const Buffer& piece_grad =
-        buffer("piece_grad", std::size_t(n) * n_pieces * 8, MemoryUse::Device);
-    const Buffer& entry_offset = pool.at("entry_offset");
-    dispatch_threads(face_gradients, {&entry_offset, &entry_grad, &face_grad}, &p, face_slots,
-                     kThreads);
-    p.mode = 0;
-    dispatch_threads(vertex_gradients,
-                     {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
-                      &view_buf, &grad_out, &image_loss},
-                     &p, std::uint64_t(n) * n_pieces, kThreads);
-    p.mode = clamp ? 2 : 1;
-    dispatch_threads(vertex_gradients,
-                     {&pieces, &incidence, &vertex_pieces, &face_grad, &piece_grad, &projected,
-                      &view_buf, &grad_out, &image_loss},
-                     &p, std::uint64_t(n) * nv, kThreads);
-  }
-
-  bool run_chunk(Job job, std::span<const View> views, const MaskTargets::Packed* targets,
-                 std::span<const float> all_grad, MaskLossKind kind, bool want_silhouettes,
-                 std::size_t first, MaskLossResult& out) {
-    const std::uint32_t n = static_cast<std::uint32_t>(views.size());
-    const std::uint32_t tiles = n * tiles_x * tiles_y;
-    const std::uint32_t face_slots = n * nf * k_split;
-    const std::size_t px = std::size_t(n) * pixels();
-    RasterParams p = params(n);
-
-    const Buffer& view_buf = buffer("views", std::size_t(n) * kViewFloats * 4, MemoryUse::Upload);
-    for (std::uint32_t b = 0; b < n; ++b) {
-      float* o = view_buf.as<float>() + b * kViewFloats;
-      std::copy(views[b].T_camera_from_object.begin(), views[b].T_camera_from_object.end(), o);
-      const Intrinsics& k = views[b].K;
-      const float extra[8] = {k.fx, k.fy, k.cx, k.cy, views[b].scale, 0, 0, 0};
+  // Projects the chunk's vertices, sets up its faces, counts the (face, tile) pairs and scans
+  // the counts into offsets; then reads back how many pairs there are and the longest list.
+  // False where the pairs would not fit the device's buffers.
+  bool bin(Chunk& c) {
+    BinScratch& b = bin_scratch;
+    const Buffer& view_buf = grown(b.views, std::size_t(c.n) * kViewFloats * 4);
+    for (std::uint32_t i = 0; i < c.n; ++i) {
+      float* o = view_buf.as<float>() + i * kViewFloats;
+      std::copy(c.views[i].T_camera_from_object.begin(), c.views[i].T_camera_from_object.end(), o);
+      const Intrinsics& k = c.views[i].K;
+      const float extra[8] = {k.fx, k.fy, k.cx, k.cy, c.views[i].scale, 0, 0, 0};
       std::copy(extra, extra + 8, o + 16);
     }
-    const Buffer& projected = buffer("projected", std::size_t(n) * nv * 16, MemoryUse::Device);
-    const Buffer& face_data = buffer("face_data", std::size_t(n) * nf * 32, MemoryUse::Device);
-    const Buffer& face_rect = buffer("face_rect", std::size_t(n) * nf * 16, MemoryUse::Device);
-    const Buffer& tile_offset =
-        buffer("tile_offset", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
-    const Buffer& entry_offset =
-        buffer("entry_offset", (std::size_t(face_slots) + 1) * 4, MemoryUse::Device);
-    const Buffer& results = buffer("results", 16, MemoryUse::Readback);
+    const Buffer& projected = grown(b.projected, std::size_t(c.n) * nv * 16);
+    const Buffer& face_data = grown(b.face_data, std::size_t(c.n) * nf * 32);
+    const Buffer& face_rect = grown(b.face_rect, std::size_t(c.n) * nf * 16);
+    const Buffer& tile_offset = grown(b.tile_offset, (std::size_t(c.tiles) + 1) * 4);
+    const Buffer& entry_offset = grown(b.entry_offset, (std::size_t(c.face_slots) + 1) * 4);
+    const Buffer& totals = grown(b.totals, 16);
 
     stream.begin();
-    stream.fill(tile_offset, 0, (std::size_t(tiles) + 1) * 4);
-    dispatch_threads(project, {&vertices, &view_buf, &projected}, &p, std::uint64_t(n) * nv,
+    stream.fill(tile_offset, 0, (std::size_t(c.tiles) + 1) * 4);
+    dispatch_threads(project, {&vertices, &view_buf, &projected}, &c.p, std::uint64_t(c.n) * nv,
                      kThreads);
-    dispatch_threads(face_setup, {&faces, &projected, &face_data, &face_rect}, &p,
-                     std::uint64_t(n) * nf, kThreads);
-    dispatch_threads(bin_count, {&face_data, &face_rect, &tile_offset, &entry_offset}, &p,
-                     face_slots, kThreads);
-    scan(entry_offset, face_slots, 0, results, "entry_scan");
-    scan(tile_offset, tiles, 2, results, "tile_scan");
+    dispatch_threads(face_setup, {&faces, &projected, &face_data, &face_rect}, &c.p,
+                     std::uint64_t(c.n) * nf, kThreads);
+    dispatch_threads(bin_count, {&face_data, &face_rect, &tile_offset, &entry_offset}, &c.p,
+                     c.face_slots, kThreads);
+    scan(entry_offset, c.face_slots, 0, totals, b.entry_scan);
+    scan(tile_offset, c.tiles, 2, totals, b.tile_scan);
     stream.submit_and_wait();
     add_timings();
-    const std::uint32_t* totals = results.as<std::uint32_t>();
-    const std::size_t entries = totals[0];
-    const std::size_t max_list = totals[3];
+    c.entries = totals.as<std::uint32_t>()[0];
+    c.max_list = totals.as<std::uint32_t>()[3];
     // Entries live in storage buffers (32 bytes each) read as two rgba32f texels.
-    if (entries * 32 > ctx.limits().max_storage_buffer_range ||
-        entries * 2 > ctx.limits().max_texel_buffer_elements)
-      return false;
-    stats.list_entries += entries;
-    stats.max_tile_list = std::max(stats.max_tile_list, max_list);
+    return c.entries * 32 <= ctx.limits().max_storage_buffer_range &&
+           c.entries * 2 <= ctx.limits().max_texel_buffer_elements;
+  }
 
-    const Buffer& tile_cursor = buffer("tile_cursor", std::size_t(tiles) * 4, MemoryUse::Device);
-    const Buffer& tile_list = buffer("tile_list", entries * 32, MemoryUse::Device);
-    const Buffer& tile_keys = buffer("tile_keys", entries * 8, MemoryUse::Device);
-    const Buffer& transmit = buffer("transmit", px * 4, MemoryUse::Device);
-    const std::uint32_t passes =
-        std::max<std::uint32_t>(1, div_up(max_list, settings.max_list_pass));
-
-    // Without a list long enough to need several passes, the mask loss's forward and backward
-    // run fused in one pass over the tiles.
-    const bool fused = job == Job::MaskLoss && passes == 1;
-    stream.begin();
-    stream.fill(tile_cursor, 0, std::size_t(tiles) * 4);
-    const Buffer& labels = buffer("labels", std::size_t(tiles) * tile.lanes * 4, MemoryUse::Upload);
-    // Written by the host with every tile's loss partials for S = 0, then by the raster passes for
-    // the tiles they cover.
-    const Buffer& tile_partials =
-        buffer("tile_partials", std::size_t(tiles) * 8, MemoryUse::Upload);
-    if (job == Job::MaskLoss) {
-      const std::size_t first_tile = first * tiles_x * tiles_y;
-      std::memcpy(labels.mapped(), targets->words.data() + first_tile * tile.lanes,
-                  std::size_t(tiles) * tile.lanes * 4);
-      const std::uint32_t* objects = targets->tile_objects.data() + first_tile;
-      float* partials = tile_partials.as<float>();
-      for (std::uint32_t i = 0; i < tiles; ++i)
-        partials[2 * i] = partials[2 * i + 1] = float(objects[i]);
-    }
-    // The lists are put in order, and raster passes run, dispatched indirectly, over the tiles
-    // with non-empty lists only.
-    const Buffer& active = buffer("active_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
-    const Buffer& args = buffer("dispatch_args", 16, MemoryUse::Device);
-    const Buffer& long_tiles =
-        buffer("long_tiles", (std::size_t(tiles) + 1) * 4, MemoryUse::Device);
-    const Buffer& long_args = buffer("long_dispatch_args", 16, MemoryUse::Device);
+  // Records filling every tile's list, sorting the long ones by face and putting them in
+  // order, and the indirect dispatch sizes over the tiles with a non-empty list.
+  void order(const Chunk& c) {
+    const BinScratch& b = bin_scratch;
+    OrderScratch& o = order_scratch;
+    const Buffer &face_data = b.face_data.buffer, &face_rect = b.face_rect.buffer,
+                 &tile_offset = b.tile_offset.buffer, &entry_offset = b.entry_offset.buffer;
+    const Buffer& tile_cursor = grown(o.tile_cursor, std::size_t(c.tiles) * 4);
+    const Buffer& tile_list = grown(o.tile_list, c.entries * 32);
+    const Buffer& tile_keys = grown(o.tile_keys, c.entries * 8);
+    const Buffer& active = grown(o.active_tiles, (std::size_t(c.tiles) + 1) * 4);
+    const Buffer& args = grown(o.dispatch_args, 16);
+    const Buffer& long_tiles = grown(o.long_tiles, (std::size_t(c.tiles) + 1) * 4);
+    const Buffer& long_args = grown(o.long_dispatch_args, 16);
+    stream.fill(tile_cursor, 0, std::size_t(c.tiles) * 4);
     stream.fill(active, 0, 4);  // the counts; the lists are written up to them
     stream.fill(long_tiles, 0, 4);
-    if (want_silhouettes) stream.fill(transmit, 0x3f800000u, px * 4);  // 1 - S = 1 where nothing is
-    dispatch_threads(tile_classify(), {&tile_offset, &active, &long_tiles}, &p, tiles, kThreads);
+    dispatch_threads(tile_classify, {&tile_offset, &active, &long_tiles}, &c.p, c.tiles, kThreads);
     // A bitonic sort of lists up to `padded` long, its comparator pairs over x.
     std::uint32_t padded = 1;
-    while (padded < max_list) padded *= 2;
+    while (padded < c.max_list) padded *= 2;
     const std::uint32_t pair_groups = div_up(std::max<std::uint32_t>(padded / 2, 1), kThreads);
     stream.dispatch(dispatch_args, {&active, &args, &long_tiles, &long_args}, &pair_groups, 1);
     dispatch_threads(
         bin_fill, {&face_data, &face_rect, &tile_offset, &tile_cursor, &entry_offset, &tile_keys},
-        &p, face_slots, kThreads);
-    if (max_list > kRankedListLength)
+        &c.p, c.face_slots, kThreads);
+    if (c.max_list > kRankedListLength)
       sort_long_lists(padded, tile_offset, long_tiles, tile_keys, long_args);
     stream.dispatch_indirect(bin_order, {&tile_keys, &tile_offset, &face_data, &tile_list, &active},
-                             &p, args);
-    const Buffer* loss_out = nullptr;
-    const Buffer* grad_out = nullptr;
-    const Buffer* status = nullptr;
-    const Buffer* entry_grad = nullptr;
-    if (job != Job::Forward) {
-      loss_out = &buffer("image_loss", std::size_t(n) * 16, MemoryUse::Readback);
-      entry_grad = &buffer("entry_grad", entries * 32, MemoryUse::Device);
-      grad_out = &buffer("vertex_grad", std::size_t(n) * nv * 16, MemoryUse::Readback);
-      status = &buffer("status", 16, MemoryUse::Readback);
-      std::memset(status->mapped(), 0, 16);
-      stream.fill(*entry_grad, 0, entries * 32);
+                             &c.p, args);
+  }
+
+  // The gradient buffers of a job that has gradients, sized for the chunk and cleared.
+  void prepare_gradients(const Chunk& c) {
+    GradientScratch& g = gradient_scratch;
+    grown(g.image_loss, std::size_t(c.n) * 16);
+    stream.fill(grown(g.entry_grad, c.entries * 32), 0, c.entries * 32);
+    grown(g.vertex_grad, std::size_t(c.n) * nv * 16);
+    std::memset(grown(g.status, 16).mapped(), 0, 16);
+  }
+
+  // Records the raster passes over the ordered lists: forward (with the loss's partials), or
+  // the mask loss fused with its backward where one pass covers every list, then the loss's
+  // reduction and, for the other jobs with gradients, the backward passes.
+  void raster(const Chunk& c) {
+    const Buffer& tile_offset = bin_scratch.tile_offset.buffer;
+    const Buffer &tile_list = order_scratch.tile_list.buffer,
+                 &active = order_scratch.active_tiles.buffer,
+                 &args = order_scratch.dispatch_args.buffer;
+    RasterScratch& r = raster_scratch;
+    GradientScratch& g = gradient_scratch;
+    const Buffer& transmit = grown(r.transmit, c.px * 4);
+    const Buffer& labels = grown(r.labels, std::size_t(c.tiles) * tile.lanes * 4);
+    // Written by the host with every tile's loss partials for S = 0, then by the raster passes
+    // for the tiles they cover.
+    const Buffer& tile_partials = grown(r.tile_partials, std::size_t(c.tiles) * 8);
+    if (c.job == Job::MaskLoss) {
+      const std::size_t first_tile = c.first * tiles_x * tiles_y;
+      std::memcpy(labels.mapped(), c.targets->words.data() + first_tile * tile.lanes,
+                  std::size_t(c.tiles) * tile.lanes * 4);
+      const std::uint32_t* objects = c.targets->tile_objects.data() + first_tile;
+      float* partials = tile_partials.as<float>();
+      for (std::uint32_t i = 0; i < c.tiles; ++i)
+        partials[2 * i] = partials[2 * i + 1] = float(objects[i]);
     }
-    if (fused) {
-      const Buffer& scale = buffer("image_scale", std::size_t(n) * 4, MemoryUse::Upload);
-      for (std::uint32_t b = 0; b < n; ++b)
-        scale.as<float>()[b] = gradient_scale(targets->image_objects[first + b], kind);
+    if (c.want_silhouettes) stream.fill(transmit, 0x3f800000u, c.px * 4);  // 1 - S = 1: nothing
+    const bool gradients = c.job != Job::Forward;
+    const Buffer* entry_grad = gradients ? &g.entry_grad.buffer : nullptr;
+    const Buffer* status = gradients ? &g.status.buffer : nullptr;
+    RasterParams p = c.p;
+    if (c.fused) {
+      const Buffer& scale = grown(r.image_scale, std::size_t(c.n) * 4);
+      for (std::uint32_t b = 0; b < c.n; ++b)
+        scale.as<float>()[b] = gradient_scale(c.targets->image_objects[c.first + b], c.kind);
       p.seg_begin = 0;
       p.seg_end = settings.max_list_pass;
-      stream.dispatch_indirect(raster_fused(want_silhouettes),
+      stream.dispatch_indirect(raster_fused(c.want_silhouettes),
                                {&tile_offset, &tile_list, &transmit, &labels, &tile_partials,
                                 &scale, entry_grad, status, &active},
                                &p, args);
     } else {
-      for (std::uint32_t s = 0; s < passes; ++s) {
+      for (std::uint32_t s = 0; s < c.passes; ++s) {
         p.seg_begin = s * settings.max_list_pass;
         p.seg_end = p.seg_begin + settings.max_list_pass;
         stream.dispatch_indirect(
-            raster_forward(s == 0, job == Job::MaskLoss),
+            raster_forward(s == 0, c.job == Job::MaskLoss),
             {&tile_offset, &tile_list, &transmit, &labels, &tile_partials, &active}, &p, args);
       }
     }
-    const Buffer* silhouettes = nullptr;
-    if (want_silhouettes) {
-      silhouettes = &buffer("silhouettes", px * 4, MemoryUse::Readback);
-      stream.copy(transmit, *silhouettes, px * 4);
+    if (c.want_silhouettes) stream.copy(transmit, grown(r.silhouettes, c.px * 4), c.px * 4);
+    if (c.job == Job::MaskLoss) {
+      p.mode = c.kind == MaskLossKind::Normalized ? 0 : 1;
+      dispatch_threads(loss_reduce, {&tile_partials, &g.image_loss.buffer}, &p, c.n, 1);
     }
-    if (job == Job::MaskLoss) {
-      p.mode = kind == MaskLossKind::Normalized ? 0 : 1;
-      dispatch_threads(loss_reduce, {&tile_partials, loss_out}, &p, n, 1);
+    if (!gradients || c.fused) return;
+    const Buffer& grad_image = grown(r.grad_image, c.job == Job::GradImage ? c.px * 4 : 4);
+    if (c.job == Job::GradImage)
+      std::memcpy(grad_image.mapped(), c.grad_image.data() + c.first * pixels(), c.px * 4);
+    for (std::uint32_t s = 0; s < c.passes; ++s) {
+      p.seg_begin = s * settings.max_list_pass;
+      p.seg_end = p.seg_begin + settings.max_list_pass;
+      stream.dispatch_indirect(raster_backward(c.job == Job::GradImage),
+                               {&tile_offset, &tile_list, &transmit, &labels, &g.image_loss.buffer,
+                                &grad_image, entry_grad, status, &active},
+                               &p, args);
     }
-    if (job != Job::Forward && !fused) {
-      const Buffer& grad_image =
-          buffer("grad_image", job == Job::GradImage ? px * 4 : 4, MemoryUse::Upload);
-      if (job == Job::GradImage)
-        std::memcpy(grad_image.mapped(), all_grad.data() + first * pixels(), px * 4);
-      for (std::uint32_t s = 0; s < passes; ++s) {
-        p.seg_begin = s * settings.max_list_pass;
-        p.seg_end = p.seg_begin + settings.max_list_pass;
-        stream.dispatch_indirect(raster_backward(job == Job::GradImage),
-                                 {&tile_offset, &tile_list, &transmit, &labels, loss_out,
-                                  &grad_image, entry_grad, status, &active},
-                                 &p, args);
-      }
-    }
-    if (job != Job::Forward)
-      record_vertex_gradients(p, n, face_slots, *entry_grad, *loss_out, projected, view_buf,
-                              *grad_out, job == Job::MaskLoss);
-    stream.submit_and_wait();
-    add_timings();
+  }
 
-    if (status && status->as<std::uint32_t>()[0] != 0)
+  // Records entry gradients -> per (face, k) -> per vertex piece -> per camera-frame vertex;
+  // for the mask loss, images whose E_mask is clamped at 100 get zero gradients.
+  void vertex_gradients_of(const Chunk& c) {
+    GradientScratch& g = gradient_scratch;
+    const Buffer &entry_offset = bin_scratch.entry_offset.buffer,
+                 &projected = bin_scratch.projected.buffer, &view_buf = bin_scratch.views.buffer;
+    const Buffer& face_grad = grown(g.face_grad, std::size_t(c.face_slots) * 24);
+    const Buffer& piece_grad = grown(g.piece_grad, std::size_t(c.n) * n_pieces * 8);
+    RasterParams p = c.p;
+    dispatch_threads(face_gradients, {&entry_offset, &g.entry_grad.buffer, &face_grad}, &p,
+                     c.face_slots, kThreads);
+    const std::initializer_list<const Buffer*> buffers = {
+        &pieces,    &incidence, &vertex_pieces,        &face_grad,          &piece_grad,
+        &projected, &view_buf,  &g.vertex_grad.buffer, &g.image_loss.buffer};
+    p.mode = 0;
+    dispatch_threads(vertex_gradients, buffers, &p, std::uint64_t(c.n) * n_pieces, kThreads);
+    p.mode = c.job == Job::MaskLoss ? 2 : 1;
+    dispatch_threads(vertex_gradients, buffers, &p, std::uint64_t(c.n) * nv, kThreads);
+  }
+
+  // Copies what the chunk computed into the call's result.
+  void read_back(const Chunk& c, MaskLossResult& out) {
+    const GradientScratch& g = gradient_scratch;
+    if (c.job != Job::Forward && g.status.buffer.as<std::uint32_t>()[0] != 0)
       fail_device("the device ran the backward pass with a subgroup size other than the " +
                   std::to_string(ctx.limits().subgroup_size) + " it reports");
-    if (silhouettes) {
-      const float* t = silhouettes->as<float>();
-      float* o = out.silhouettes.data() + first * pixels();
-      for (std::size_t i = 0; i < px; ++i) o[i] = 1.0f - t[i];
+    if (c.want_silhouettes) {
+      const float* t = raster_scratch.silhouettes.buffer.as<float>();
+      float* o = out.silhouettes.data() + c.first * pixels();
+      for (std::size_t i = 0; i < c.px; ++i) o[i] = 1.0f - t[i];
     }
-    if (job == Job::MaskLoss)
-      for (std::uint32_t b = 0; b < n; ++b) out.loss[first + b] = loss_out->as<float>()[4 * b];
-    if (grad_out) {
-      const float* g = grad_out->as<float>();
-      float* o = out.grad_vertices.data() + first * std::size_t(nv) * 3;
-      for (std::size_t i = 0; i < std::size_t(n) * nv; ++i)
-        for (int c = 0; c < 3; ++c) o[3 * i + c] = g[4 * i + c];
+    if (c.job == Job::MaskLoss)
+      for (std::uint32_t b = 0; b < c.n; ++b)
+        out.loss[c.first + b] = g.image_loss.buffer.as<float>()[4 * b];
+    if (c.job != Job::Forward) {
+      const float* v = g.vertex_grad.buffer.as<float>();
+      float* o = out.grad_vertices.data() + c.first * std::size_t(nv) * 3;
+      for (std::size_t i = 0; i < std::size_t(c.n) * nv; ++i)
+        for (int k = 0; k < 3; ++k) o[3 * i + k] = v[4 * i + k];
     }
+  }
+
+  // One chunk through the stages; false where its pairs do not fit the device's buffers.
+  bool run_chunk(Chunk c, MaskLossResult& out) {
+    c.n = static_cast<std::uint32_t>(c.views.size());
+    c.tiles = c.n * tiles_x * tiles_y;
+    c.face_slots = c.n * nf * k_split;
+    c.px = std::size_t(c.n) * pixels();
+    c.p = params(c.n);
+    if (!bin(c)) return false;
+    stats.list_entries += c.entries;
+    stats.max_tile_list = std::max(stats.max_tile_list, c.max_list);
+    c.passes = std::max<std::uint32_t>(1, div_up(c.max_list, settings.max_list_pass));
+    c.fused = c.job == Job::MaskLoss && c.passes == 1;
+    stream.begin();
+    order(c);
+    if (c.job != Job::Forward) prepare_gradients(c);
+    raster(c);
+    if (c.job != Job::Forward) vertex_gradients_of(c);
+    stream.submit_and_wait();
+    add_timings();
+    read_back(c, out);
     return true;
   }
 };
