@@ -101,7 +101,7 @@ void add_run_command(CLI::App& app) {
     info.settings["coarse_vertices"] = result.coarse_vertices;
     info.settings["coarse_mesh_error"] = result.coarse_mesh_error;
     info.settings["unseen_hand_frames_fitted"] = result.unseen_hand.size();
-    info.settings["priors"] = priors ? a->priors : "none (SO(3) spread)";
+    info.settings["priors"] = priors ? priors_file.string() : "none (SO(3) spread)";
     const auto up = hit::world_up_or_z(bundle);
     info.settings["world_up"] = {{"direction", up}, {"declared", bundle.world_up.has_value()}};
     nlohmann::json resting = nlohmann::json::array();
