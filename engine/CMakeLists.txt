@@ -7,6 +7,7 @@ add_library(copvk_engine STATIC
   src/compute_pipeline.cpp
   src/command_stream.cpp
   src/silhouette_renderer.cpp
+  src/silhouette_stages.cpp
   src/render_checks.cpp
   src/tile_layout.cpp
   src/mesh_topology.cpp
