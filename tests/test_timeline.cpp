@@ -1,5 +1,5 @@
-// COP's in-memory input: a timeline built in memory, masks handed over by a callback, and the
-// checks that name what a caller got wrong.
+// COP's in-memory input: a timeline built in memory, masks handed over by a callback, the
+// checks that name what a caller got wrong, and a bundle's timeline equal to its in-memory copy.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,8 +9,12 @@
 #include "copvk/engine/depth_rasterizer.h"
 #include "copvk/engine/error.h"
 #include "copvk/optim/pose_metrics.h"
+#include "hit/bundle.h"
+#include "hit/timeline.h"
 #include "io/triangle_mesh.h"
+#include "support/files.h"
 #include "support/test_context.h"
+#include "synth/generator.h"
 
 using namespace copvk;
 using Catch::Matchers::Contains;
@@ -163,4 +167,39 @@ TEST_CASE("COP names what is wrong with a timeline built in memory", "[cop]") {
   t = mug->timeline;
   t.masks = [](std::size_t) { return cop::FrameMasks{std::vector<std::uint8_t>(10, 1), {}}; };
   fails_with(t, "frame 0 masks: expected an object mask of 160 x 120 bytes, got 10");
+}
+
+TEST_CASE("COP gives the same poses, to the bit, from a bundle and from its masks in memory",
+          "[cop]") {
+  test::TempDir tmp;
+  synth::SynthOptions o;
+  o.output = tmp / "hit";
+  o.seed = 6;
+  o.timeline = "static:6,unstable:6,stable:8";
+  o.frames = 18;
+  o.image_scale = 0.5;
+  synth::generate_bundle(test::context(), o, [](std::size_t, std::size_t) {});
+  const hit::Bundle bundle = hit::load_bundle(tmp / "hit");
+  const cop::Timeline from_files = hit::timeline(bundle);
+  // The same timeline with every frame's masks read once, up front, and handed over from memory.
+  cop::Timeline in_memory = from_files;
+  auto masks = std::make_shared<std::vector<cop::FrameMasks>>();
+  for (std::size_t i = 0; i < bundle.frames.size(); ++i)
+    masks->push_back(hit::read_frame_masks(bundle, i));
+  in_memory.masks = [masks](std::size_t i) { return masks->at(i); };
+
+  cop::CopSettings settings;
+  settings.iterations = 12;
+  settings.frames = 4;
+  settings.render_size = 64;
+  const auto poses_of = [&](const cop::Timeline& t) {
+    return cop::complete_poses(t, cop::pose_samples(cop::run_cop(test::context(), t, settings)));
+  };
+  const auto a = poses_of(from_files), b = poses_of(in_memory);
+  REQUIRE(a.size() == bundle.frames.size());
+  REQUIRE(b.size() == a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].T_camera_from_object == b[i].T_camera_from_object);
+    CHECK(a[i].scale == b[i].scale);
+  }
 }
