@@ -5,6 +5,8 @@ add_library(copvk_hit STATIC
   json_fields.cpp
   hand_topology.cpp
   load_bundle.cpp
+  load_bundle_frames.cpp
+  load_bundle_timeline.cpp
   bundle_digest.cpp
   published_timelines.cpp
   grasp_timeline.cpp
