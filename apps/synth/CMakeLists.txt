@@ -6,6 +6,7 @@ add_library(copvk_synth STATIC
   timeline_plan.cpp
   hand_rig.cpp
   story.cpp
+  story_grasp.cpp
   noise.cpp
   frame_renderer.cpp
   frame_files.cpp
