@@ -1,3 +1,5 @@
+# apps/: the libraries of the tool and tests (copvk_app_library), and the copvk tool itself.
+include(CopvkAppLibrary)
 add_subdirectory(io)
 add_subdirectory(hit)
 add_subdirectory(results)

@@ -8,7 +8,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)  # tiny_gltf.h includes <nlohmann/json.hpp>
 find_package(OpenSSL REQUIRED)  # SHA-256 of bundles (io/sha256.h)
 
-add_library(copvk_io STATIC
+copvk_app_library(io SOURCES
   atomic_file.cpp
   output_lock.cpp
   staged_directory.cpp
@@ -23,13 +23,9 @@ add_library(copvk_io STATIC
   mano_io.cpp
   umetrack_io.cpp
   hot3d_io.cpp
-  write_obj.cpp)
-add_library(copvk::io ALIAS copvk_io)
-target_include_directories(copvk_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  write_obj.cpp
+  PUBLIC copvk::engine copvk::optim
+  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB OpenSSL::Crypto)
 # tinygltf is compiled from its header in mesh_gltf.cpp (TINYGLTF_IMPLEMENTATION), without
 # stb_image, so the prebuilt libtinygltf is not linked.
 target_include_directories(copvk_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
-target_link_libraries(copvk_io
-  PUBLIC copvk::engine copvk::optim
-  PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB OpenSSL::Crypto)
-target_compile_options(copvk_io PRIVATE -Wall -Wextra)
