@@ -130,7 +130,7 @@ float pair_energy(vec3 h[SORT_N], vec3 o[SORT_N], inout vec3 grad[SORT_N]) {
 }
 
 // One object vertex per invocation: with two, sharing each contact vertex's fetches, the spilled
-// sort state outgrew a 32 KiB L1 cache on lavapipe (73 against 51.5 ms, docs/benchmarks.md).
+// sort state outgrew a 32 KiB L1 cache on lavapipe (73 against 51.5 ms, docs/experiments.md).
 void main() {
   uint k = gl_GlobalInvocationID.y, V = gp.n_vertices, C = gp.n_contacts;
   uint v = gl_GlobalInvocationID.x;

@@ -57,7 +57,7 @@ struct CopSettings {
   // E_push and E_pull's weight in unstable segments (unset: lambda_phys, the paper's weight;
   // docs/method.md, "Energies"). E_pull draws all five fingertips onto the object, which an
   // unstable contact does not hold: at the truth of the generated timelines they are 1.7 cm off
-  // the surface there on average, 0.4 cm in stable grasps (`copvk grasps`, docs/benchmarks.md).
+  // the surface there on average, 0.4 cm in stable grasps (`copvk grasps`, docs/experiments.md).
   // 0 by default: on the independent generator's dev_hits unstable ADD@10 % is 100 % without
   // them, 66.7 % with E_pull limited to 1 cm (pull_reach_unstable), 0 % with the paper's.
   std::optional<float> lambda_phys_unstable = 0.0f;
@@ -68,7 +68,7 @@ struct CopSettings {
   // The same in stable grasps, where fingers may be held off the object (0: the paper's
   // E_pull). 1 cm: on generated UmeTrack grasps with fingers held off, stable ADD@10 % 91.7 %
   // against 75 % with the paper's; with every finger on, copvk's hand 100 % either way,
-  // dev_hits 100 % either way (docs/benchmarks.md).
+  // dev_hits 100 % either way (docs/experiments.md).
   double pull_reach_stable = 0.01;
   Select select = Select::Iou;
   Order order = Order::Circle;
@@ -102,7 +102,7 @@ struct CopSettings {
   const GraspPriors* priors = nullptr;
   // Stable grasps of a category without priors start from this many rotations spread over
   // SO(3) about the palm (the paper: 10; docs/method.md, "Poses, optimiser and starts"). On the
-  // HOT3D sample's mouse 10 and 32 end 6.3 cm off, 64 at 0.27 cm (docs/benchmarks.md).
+  // HOT3D sample's mouse 10 and 32 end 6.3 cm off, 64 at 0.27 cm (docs/experiments.md).
   std::size_t spread_starts = 64;
   // After this fraction of the steps only the `keep` starts with the highest mean IoU go on
   // (keep 0: all of them run every step).
@@ -110,7 +110,7 @@ struct CopSettings {
   std::size_t keep = 3;
   // Coarse to fine: the first coarse_fraction of each visit's steps render at
   // coarse_render_size (-1: render_size / 2; 0: every step at render_size). On 30-frame stable
-  // grasps at R = 256 it took 86-101 s down to 55-66 s at the same ADD (docs/benchmarks.md).
+  // grasps at R = 256 it took 86-101 s down to 55-66 s at the same ADD (docs/experiments.md).
   int coarse_render_size = -1;
   double coarse_fraction = 0.75;
   // The coarse stage draws and weighs a simplified mesh: coarse_mesh_fraction of the faces
