@@ -11,6 +11,7 @@ target_link_libraries(copvk_reference PUBLIC copvk::engine)
 # The heaviest under the sanitizers first, so that the sanitizer pass's ctest -j starts them early.
 set(copvk_test_files
   test_cop_run.cpp
+  test_cop_choices.cpp
   test_mask_fit.cpp
   test_eval.cpp
   test_synth.cpp
@@ -24,6 +25,8 @@ set(copvk_test_files
   test_errors.cpp
   test_tile_layout.cpp
   test_io.cpp
+  test_obj.cpp
+  test_gltf.cpp
   test_io_data.cpp
   test_npy.cpp
   test_timelines.cpp
