@@ -6,6 +6,7 @@ replaced as a whole, never appended to.
 """
 import json
 import sys
+import textwrap
 from pathlib import Path
 
 out = Path(sys.argv[1])
@@ -136,9 +137,10 @@ p("```sh")
 p(f"copvk hitbench -o hb --hits {hits} --length 60 --methods cop --frames 30 --iters 200 --render-size 256")
 p("```")
 p()
-p(f"The first {hits} of hitbench's generated timelines (the EPIC CAD templates, published "
-  "timeline shapes, copvk's hand, low noise). ADD@10 % per segment type, segments in brackets;")
-p("mean ADD of the stable grasps; seconds per segment visit.")
+p(textwrap.fill(f"The first {hits} of hitbench's generated timelines (the EPIC CAD templates, "
+                "published timeline shapes, copvk's hand, low noise). ADD@10 % per segment "
+                "type, segments in brackets; mean ADD of the stable grasps; seconds per "
+                "segment visit.", 96))
 p()
 p("| method | static | unstable | stable | stable ADD cm | s per segment |")
 p("|---|---|---|---|---|---|")
