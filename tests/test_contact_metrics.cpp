@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "copvk/optim/contact_metrics.h"
+#include "copvk/optim/metrics/contact_metrics.h"
 #include "support/scenes.h"
 
 namespace {

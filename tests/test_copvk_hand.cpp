@@ -15,7 +15,7 @@
 #include <stdexcept>
 
 #include "copvk/engine/error.h"
-#include "copvk/optim/copvk_hand.h"
+#include "copvk/optim/hands/copvk_hand.h"
 
 using namespace copvk;
 

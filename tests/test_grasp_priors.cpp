@@ -6,7 +6,7 @@
 #include <cmath>
 #include <set>
 
-#include "copvk/optim/grasp_priors.h"
+#include "copvk/optim/solver/grasp_priors.h"
 #include "hit/grasp_priors_file.h"
 #include "support/files.h"
 

@@ -7,7 +7,7 @@
 
 #include <cstdlib>
 
-#include "copvk/optim/mano_hand.h"
+#include "copvk/optim/hands/mano_hand.h"
 #include "io/mano_io.h"
 
 using namespace copvk;

@@ -9,7 +9,7 @@
 #include "cop/tracked_start.h"
 #include "copvk/cop/segment_input.h"
 #include "copvk/cop/unseen_hand_frames.h"
-#include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/geometry/mesh_normals.h"
 #include "eval/ground_truth_pose.h"
 #include "hit/bundle.h"
 #include "hit/object_mesh.h"

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "copvk/engine/error.h"
-#include "copvk/optim/kabsch.h"
-#include "copvk/optim/mesh_distance.h"
+#include "copvk/optim/geometry/kabsch.h"
+#include "copvk/optim/geometry/mesh_distance.h"
 #include "support/scenes.h"
 
 namespace {

@@ -5,9 +5,9 @@
 #include <algorithm>
 
 #include "copvk/engine/error.h"
-#include "copvk/optim/mesh_distance.h"
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/mesh_simplification.h"
+#include "copvk/optim/geometry/mesh_distance.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/geometry/mesh_simplification.h"
 #include "synth/objects.h"
 
 using namespace copvk;

@@ -2,7 +2,7 @@
 // and the axis found off the origin.
 #include <catch2/catch.hpp>
 
-#include "copvk/optim/mesh_symmetry.h"
+#include "copvk/optim/geometry/mesh_symmetry.h"
 #include "synth/objects.h"
 
 using namespace copvk;

@@ -1,5 +1,5 @@
-// The palm frame (copvk/optim/palm_frame.h): defined by the hand's surface, so the same hand in
-// another model's wrist convention, sampled by another mesh, or with its fingers closed gives
+// The palm frame (copvk/optim/hands/palm_frame.h): defined by the hand's surface, so the same hand
+// in another model's wrist convention, sampled by another mesh, or with its fingers closed gives
 // (nearly) the same frame, and stable-grasp priors in it start the same object pose whichever
 // convention the segment's hand comes in.
 #include <catch2/catch.hpp>
@@ -10,10 +10,10 @@
 #include <numbers>
 
 #include "copvk/cop/initialisations.h"
-#include "copvk/optim/copvk_hand.h"
-#include "copvk/optim/grasp_priors.h"
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/palm_frame.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/hands/copvk_hand.h"
+#include "copvk/optim/hands/palm_frame.h"
+#include "copvk/optim/solver/grasp_priors.h"
 
 using namespace copvk;
 

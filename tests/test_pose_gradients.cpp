@@ -3,9 +3,9 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/pose_gradients.h"
-#include "copvk/optim/rotation_6d.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/pose/pose_gradients.h"
+#include "copvk/optim/pose/rotation_6d.h"
 #include "reference/geometry_reference.h"
 #include "support/scenes.h"
 

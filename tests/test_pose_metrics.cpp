@@ -7,7 +7,7 @@
 
 #include "copvk/engine/error.h"
 #include "copvk/engine/silhouette_renderer.h"
-#include "copvk/optim/pose_metrics.h"
+#include "copvk/optim/metrics/pose_metrics.h"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <numeric>
 
-#include "copvk/optim/resting_poses.h"
+#include "copvk/optim/geometry/resting_poses.h"
 #include "synth/objects.h"
 
 using namespace copvk;

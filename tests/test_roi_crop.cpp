@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "copvk/optim/roi_crop.h"
+#include "copvk/optim/geometry/roi_crop.h"
 #include "support/scenes.h"
 #include "support/test_context.h"
 

@@ -4,8 +4,8 @@
 #include <random>
 
 #include "copvk/engine/error.h"
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/segment_energies.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/solver/segment_energies.h"
 #include "support/scenes.h"
 #include "support/test_context.h"
 

@@ -7,11 +7,11 @@
 #include <limits>
 
 #include "copvk/engine/error.h"
-#include "copvk/optim/adam.h"
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/pose_parameters.h"
-#include "copvk/optim/row_major.h"
-#include "copvk/optim/segment_solver.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/geometry/row_major.h"
+#include "copvk/optim/pose/pose_parameters.h"
+#include "copvk/optim/solver/adam.h"
+#include "copvk/optim/solver/segment_solver.h"
 #include "support/scenes.h"
 #include "support/test_context.h"
 

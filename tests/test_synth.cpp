@@ -6,7 +6,7 @@
 #include <set>
 
 #include "copvk/engine/silhouette_renderer.h"
-#include "copvk/optim/mesh_distance.h"
+#include "copvk/optim/geometry/mesh_distance.h"
 #include "hit/bundle.h"
 #include "io/image_io.h"
 #include "io/npy.h"

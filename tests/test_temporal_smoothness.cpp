@@ -5,8 +5,8 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "copvk/optim/row_major.h"
-#include "copvk/optim/temporal_smoothness.h"
+#include "copvk/optim/geometry/row_major.h"
+#include "copvk/optim/solver/temporal_smoothness.h"
 
 using namespace copvk;
 

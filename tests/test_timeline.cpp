@@ -8,7 +8,7 @@
 #include "copvk/cop/cop_run.h"
 #include "copvk/engine/depth_rasterizer.h"
 #include "copvk/engine/error.h"
-#include "copvk/optim/pose_metrics.h"
+#include "copvk/optim/metrics/pose_metrics.h"
 #include "hit/bundle.h"
 #include "hit/timeline.h"
 #include "io/triangle_mesh.h"

@@ -6,7 +6,7 @@
 #include <random>
 #include <set>
 
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 #include "io/hot3d_io.h"
 #include "io/umetrack_io.h"
 #include "shared_data.h"

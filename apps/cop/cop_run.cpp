@@ -9,8 +9,8 @@
 #include "cop/tracked_start.h"
 #include "copvk/cop/initialisations.h"
 #include "copvk/engine/error.h"
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/mesh_simplification.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/geometry/mesh_simplification.h"
 
 namespace copvk::cop {
 namespace {

@@ -1,6 +1,6 @@
 #include "cop/frame_crop.h"
 
-#include "copvk/optim/roi_crop.h"
+#include "copvk/optim/geometry/roi_crop.h"
 
 namespace copvk::cop {
 

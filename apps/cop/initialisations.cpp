@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "cop/eigen_pose.h"
-#include "copvk/optim/grasp_priors.h"
-#include "copvk/optim/palm_frame.h"
-#include "copvk/optim/resting_poses.h"
+#include "copvk/optim/geometry/resting_poses.h"
+#include "copvk/optim/hands/palm_frame.h"
+#include "copvk/optim/solver/grasp_priors.h"
 
 namespace copvk::cop {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "cop/frame_crop.h"
 #include "copvk/cop/segment_input.h"
-#include "copvk/optim/row_major.h"
+#include "copvk/optim/geometry/row_major.h"
 
 namespace copvk::cop {
 namespace {

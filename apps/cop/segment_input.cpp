@@ -5,8 +5,8 @@
 #include "cop/eigen_pose.h"
 #include "cop/frame_crop.h"
 #include "copvk/engine/error.h"
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/row_major.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/geometry/row_major.h"
 
 namespace copvk::cop {
 

@@ -12,7 +12,7 @@
 #include "copvk/cop/mask_fit.h"
 #include "copvk/cop/segment_input.h"
 #include "copvk/cop/timeline.h"
-#include "copvk/optim/segment_solver.h"
+#include "copvk/optim/solver/segment_solver.h"
 
 namespace copvk::cop {
 

@@ -10,7 +10,7 @@
 #include "bench_timing.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/geometry_energies.h"
-#include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/geometry/mesh_normals.h"
 #include "io/triangle_mesh.h"
 #include "shipped_data.h"
 

@@ -8,8 +8,8 @@
 #include "cop/eigen_pose.h"
 #include "copvk/cop/segment_input.h"
 #include "copvk/engine/error.h"
-#include "copvk/optim/grasp_priors.h"
-#include "copvk/optim/palm_frame.h"
+#include "copvk/optim/hands/palm_frame.h"
+#include "copvk/optim/solver/grasp_priors.h"
 #include "hit/bundle.h"
 #include "hit/grasp_priors_file.h"
 #include "interrupt.h"
@@ -21,7 +21,7 @@ using Group = std::pair<std::string, std::string>;  // category, hand
 
 // The ground-truth T_hand_from_object, by hand side, of every frame of the bundle's stable
 // segments that sees the segment's hand and has the object's ground truth; in the palm frame
-// (copvk/optim/palm_frame.h), T_palm_from_object, where `palm` (frames whose hand regions
+// (copvk/optim/hands/palm_frame.h), T_palm_from_object, where `palm` (frames whose hand regions
 // define no palm are left out). The exact camera where the bundle has it, else the frame's;
 // without either the camera frame is the world frame.
 std::map<std::string, std::vector<ObjectInHand>> stable_grasp_samples(const hit::Bundle& b,

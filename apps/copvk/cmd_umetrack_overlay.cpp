@@ -6,7 +6,7 @@
 #include "commands.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 #include "io/hot3d_io.h"
 #include "io/image_io.h"
 #include "io/umetrack_io.h"

@@ -1,7 +1,7 @@
 #include "eval/eval_object.h"
 
 #include "cop/eigen_pose.h"
-#include "copvk/optim/pose_metrics.h"
+#include "copvk/optim/metrics/pose_metrics.h"
 #include "hit/object_mesh.h"
 
 namespace copvk::eval {

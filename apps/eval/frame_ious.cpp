@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "copvk/engine/silhouette_renderer.h"
-#include "copvk/optim/pose_metrics.h"
+#include "copvk/optim/metrics/pose_metrics.h"
 #include "hit/timeline.h"
 
 namespace copvk::eval {

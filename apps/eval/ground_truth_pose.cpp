@@ -1,7 +1,7 @@
 #include "eval/ground_truth_pose.h"
 
 #include "cop/eigen_pose.h"
-#include "copvk/optim/pose_metrics.h"
+#include "copvk/optim/metrics/pose_metrics.h"
 
 namespace copvk::eval {
 

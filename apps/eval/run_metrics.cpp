@@ -3,8 +3,8 @@
 #include <map>
 
 #include "cop/eigen_pose.h"
-#include "copvk/optim/contact_metrics.h"
-#include "copvk/optim/pose_metrics.h"
+#include "copvk/optim/metrics/contact_metrics.h"
+#include "copvk/optim/metrics/pose_metrics.h"
 #include "eval/eval_object.h"
 #include "eval/frame_ious.h"
 #include "eval/ground_truth_pose.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "copvk/optim/contact_metrics.h"
+#include "copvk/optim/metrics/contact_metrics.h"
 #include "hit/bundle.h"
 
 namespace copvk::hit {

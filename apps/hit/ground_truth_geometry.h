@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "copvk/optim/mesh_distance.h"
+#include "copvk/optim/geometry/mesh_distance.h"
 #include "hit/bundle.h"
 
 namespace copvk::hit {

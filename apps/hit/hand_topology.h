@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "copvk/optim/hand_mesh.h"
+#include "copvk/optim/hands/hand_mesh.h"
 #include "hit/bundle.h"
 #include "hit/problems.h"
 

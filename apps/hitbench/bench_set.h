@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "copvk/engine/context.h"
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 #include "synth/noise.h"
 
 namespace copvk::hitbench {

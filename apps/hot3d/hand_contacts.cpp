@@ -4,8 +4,8 @@
 #include <algorithm>
 
 #include "cop/eigen_pose.h"
-#include "copvk/optim/mesh_distance.h"
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/geometry/mesh_distance.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 
 namespace copvk::hot3d {
 

@@ -1,14 +1,14 @@
 #pragma once
 // The sample's UmeTrack hands posed in the world, and their in-contact sets with an object
-// (the 1 cm rule of docs/method.md, "Metrics"; copvk/optim/contact_metrics.h).
+// (the 1 cm rule of docs/method.md, "Metrics"; copvk/optim/metrics/contact_metrics.h).
 #include <array>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "copvk/optim/contact_metrics.h"
-#include "copvk/optim/hand_mesh.h"
+#include "copvk/optim/hands/hand_mesh.h"
+#include "copvk/optim/metrics/contact_metrics.h"
 #include "hot3d/sample.h"
 #include "io/triangle_mesh.h"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 #include "io/hot3d_io.h"
 #include "io/umetrack_io.h"
 

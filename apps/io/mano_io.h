@@ -5,7 +5,7 @@
 // hands_components (45, 45) and hands_mean (45,).
 #include <filesystem>
 
-#include "copvk/optim/mano_hand.h"
+#include "copvk/optim/hands/mano_hand.h"
 
 namespace copvk::io {
 

@@ -10,7 +10,7 @@
 #include <map>
 #include <vector>
 
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 
 namespace copvk::io {
 

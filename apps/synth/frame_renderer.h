@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "copvk/engine/depth_rasterizer.h"
-#include "copvk/optim/hand_mesh.h"
+#include "copvk/optim/hands/hand_mesh.h"
 #include "io/triangle_mesh.h"
 #include "synth/poses.h"
 

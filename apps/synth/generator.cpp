@@ -8,9 +8,9 @@
 #include <numbers>
 
 #include "copvk/engine/error.h"
-#include "copvk/optim/contact_metrics.h"
-#include "copvk/optim/mesh_distance.h"
-#include "copvk/optim/mesh_symmetry.h"
+#include "copvk/optim/geometry/mesh_distance.h"
+#include "copvk/optim/geometry/mesh_symmetry.h"
+#include "copvk/optim/metrics/contact_metrics.h"
 #include "hit/hand_topology.h"
 #include "io/atomic_file.h"
 #include "io/image_io.h"

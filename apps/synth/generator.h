@@ -9,8 +9,8 @@
 #include <string>
 
 #include "copvk/engine/context.h"
-#include "copvk/optim/copvk_hand.h"
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/hands/copvk_hand.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 #include "synth/noise.h"
 
 namespace copvk::synth {

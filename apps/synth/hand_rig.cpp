@@ -6,8 +6,8 @@
 
 #include "cop/eigen_pose.h"
 #include "copvk/engine/error.h"
-#include "copvk/optim/mesh_normals.h"
-#include "copvk/optim/palm_frame.h"
+#include "copvk/optim/geometry/mesh_normals.h"
+#include "copvk/optim/hands/palm_frame.h"
 
 namespace copvk::synth {
 namespace {

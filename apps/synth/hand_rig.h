@@ -3,7 +3,7 @@
 // power grasp, and the vertices and contact regions of each finger. Every model is posed in the
 // rig's frame, copvk's hand frame: -z the palm normal, +x toward the middle finger, the thumb at
 // +y on a right hand. Another model's wrist convention is turned into it by the transform that
-// takes its open hand's palm frame (copvk/optim/palm_frame.h) onto copvk's.
+// takes its open hand's palm frame (copvk/optim/hands/palm_frame.h) onto copvk's.
 #include <Eigen/Core>
 #include <array>
 #include <functional>
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "copvk/optim/copvk_hand.h"
-#include "copvk/optim/umetrack_hand.h"
+#include "copvk/optim/hands/copvk_hand.h"
+#include "copvk/optim/hands/umetrack_hand.h"
 
 namespace copvk::synth {
 

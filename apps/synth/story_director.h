@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "copvk/optim/mesh_distance.h"
-#include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/geometry/mesh_distance.h"
+#include "copvk/optim/geometry/mesh_normals.h"
 #include "synth/story.h"
 
 namespace copvk::synth::director {

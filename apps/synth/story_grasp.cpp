@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "copvk/optim/kabsch.h"
-#include "copvk/optim/mesh_normals.h"
+#include "copvk/optim/geometry/kabsch.h"
+#include "copvk/optim/geometry/mesh_normals.h"
 #include "synth/story_director.h"
 
 namespace copvk::synth::director {

@@ -14,7 +14,7 @@ namespace copvk {
 // A point (X, Y, Z) of the camera frame (x right, y down, z forward) projects to
 // (fx X/Z + cx, fy Y/Z + cy) in continuous pixel coordinates, where pixel (i, j) covers
 // [i, i+1) x [j, j+1) and is sampled at its centre (i + 0.5, j + 0.5). An OpenCV camera matrix
-// puts pixel centres at integers: its cx, cy are 0.5 smaller (optim/roi_crop.h converts).
+// puts pixel centres at integers: its cx, cy are 0.5 smaller (optim/geometry/roi_crop.h converts).
 struct Intrinsics {
   float fx = 0, fy = 0, cx = 0, cy = 0;
 };

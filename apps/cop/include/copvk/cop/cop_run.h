@@ -16,7 +16,7 @@
 #include "copvk/cop/timeline.h"
 #include "copvk/cop/unseen_hand_frames.h"
 #include "copvk/engine/context.h"
-#include "copvk/optim/segment_solver.h"
+#include "copvk/optim/solver/segment_solver.h"
 
 namespace copvk::cop {
 

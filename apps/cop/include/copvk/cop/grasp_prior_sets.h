@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "copvk/optim/grasp_priors.h"
+#include "copvk/optim/solver/grasp_priors.h"
 
 namespace copvk::cop {
 
@@ -17,7 +17,7 @@ struct GraspPriorSet {
   std::vector<GraspPrior> poses;  // largest cluster first
 };
 
-// The hand frame the priors' poses are in: the palm frame of copvk/optim/palm_frame.h, which
+// The hand frame the priors' poses are in: the palm frame of copvk/optim/hands/palm_frame.h, which
 // every hand model with contact regions shares, or the frame of the bundles' T_camera_from_hand
 // (each hand model's own wrist convention; format 1.0's only frame).
 enum class PriorFrame { Palm, Hand };

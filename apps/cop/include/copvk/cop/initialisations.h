@@ -11,7 +11,7 @@
 #include "copvk/cop/grasp_prior_sets.h"
 #include "copvk/cop/segment_input.h"
 #include "copvk/cop/timeline.h"
-#include "copvk/optim/segment_solver.h"
+#include "copvk/optim/solver/segment_solver.h"
 
 namespace copvk::cop {
 
@@ -36,7 +36,7 @@ enum class StaticStarts { Resting, Paper };
 // An orientation R_world_from_object the object may rest in, up to a turn about the world's up.
 struct RestingOrientation {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  double probability = 1;  // quasi-static (optim/resting_poses.h); 1 where declared
+  double probability = 1;  // quasi-static (optim/geometry/resting_poses.h); 1 where declared
   std::string name;        // "resting face 0 (p 0.41)", "object.up", "z up"
   Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();  // mesh frame, unit: toward the plane
 };
@@ -64,9 +64,9 @@ std::vector<SegmentStart> static_starts(const Timeline& timeline, const SegmentI
 // over the segment's frames.
 Eigen::Vector3d palm_centre(const SegmentInput& input);
 
-// The hand's palm frame (copvk/optim/palm_frame.h) over a hand segment's frames, T_hand_from_palm:
-// the chordal mean of the frames' rotations and the mean of their origins; nullopt where no
-// frame's regions define one.
+// The hand's palm frame (copvk/optim/hands/palm_frame.h) over a hand segment's frames,
+// T_hand_from_palm: the chordal mean of the frames' rotations and the mean of their origins;
+// nullopt where no frame's regions define one.
 std::optional<Eigen::Isometry3d> segment_palm_frame(const HandContacts& hand);
 
 // Stable grasps: the priors for (category, hand) where `priors` has them (in the palm frame,

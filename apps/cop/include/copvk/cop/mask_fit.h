@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "copvk/cop/timeline.h"
-#include "copvk/optim/segment_solver.h"
+#include "copvk/optim/solver/segment_solver.h"
 
 namespace copvk::cop {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "copvk/cop/timeline.h"
-#include "copvk/optim/segment_energies.h"
+#include "copvk/optim/solver/segment_energies.h"
 
 namespace copvk::cop {
 
