@@ -9,6 +9,7 @@ add_library(copvk_optim STATIC
   src/geometry/resting_poses.cpp
   src/geometry/roi_crop.cpp
   src/hands/copvk_hand.cpp
+  src/hands/copvk_hand_digits.cpp
   src/hands/copvk_hand_geometry.cpp
   src/hands/mano_hand.cpp
   src/hands/palm_frame.cpp

@@ -38,6 +38,7 @@ set(copvk_test_files
   test_pose_gradients.cpp
   test_segment_energies.cpp
   test_copvk_hand.cpp
+  test_copvk_hand_surface.cpp
   test_depth_raster.cpp
   test_mesh_distance.cpp
   test_contact_metrics.cpp
@@ -55,6 +56,8 @@ add_executable(copvk_tests
   support/test_context.cpp
   support/scenes.cpp
   support/hit_fixture.cpp
+  support/mesh_intersection.cpp
+  support/copvk_hand_fixture.cpp
   ${copvk_test_files})
 # Not a unity build: test files keep small helpers with generic names (generated, random_pose)
 # that in one translation unit would overload each other silently; one did, and a COP test

@@ -1,6 +1,5 @@
-// copvk's own hand: the mesh is a closed oriented genus-0 surface that stays free of
-// self-intersections over the named and random poses; proportions, skinning, mirroring, contact
-// regions, limits and normals checked on their own.
+// copvk's own hand: proportions, skinning, rest frames, mirroring, contact regions, limits and
+// the power grasp (its surface: test_copvk_hand_surface.cpp).
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -8,16 +7,14 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
-#include <numbers>
 #include <random>
 #include <set>
-#include <stdexcept>
 
 #include "copvk/engine/error.h"
-#include "copvk/optim/hands/copvk_hand.h"
+#include "support/copvk_hand_fixture.h"
 
 using namespace copvk;
+using namespace copvk::test;
 
 namespace {
 
@@ -29,185 +26,8 @@ auto invalid_input() {
 }
 
 using Vec3 = Eigen::Vector3d;
-using Triangle = std::array<Vec3, 3>;
 
 constexpr std::array<int, 4> kFingerTipRegions = {1, 2, 3, 4};  // index, middle, ring, pinky
-
-const CopvkHandModel& right_hand() {
-  static const CopvkHandModel model = make_copvk_hand(HandSide::Right);
-  return model;
-}
-
-const CopvkHandModel& left_hand() {
-  static const CopvkHandModel model = make_copvk_hand(HandSide::Left);
-  return model;
-}
-
-Vec3 point(std::span<const double> xyz, std::size_t i) {
-  return {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
-}
-
-Vec3 normal(const HandMesh& mesh, std::size_t i) {
-  return {mesh.normals[3 * i], mesh.normals[3 * i + 1], mesh.normals[3 * i + 2]};
-}
-
-Triangle triangle(std::span<const double> xyz, std::span<const std::uint32_t> faces,
-                  std::size_t f) {
-  return {point(xyz, faces[3 * f]), point(xyz, faces[3 * f + 1]), point(xyz, faces[3 * f + 2])};
-}
-
-double signed_volume(std::span<const double> xyz, std::span<const std::uint32_t> faces) {
-  double six_v = 0;
-  for (std::size_t f = 0; f < faces.size() / 3; ++f) {
-    const Triangle t = triangle(xyz, faces, f);
-    six_v += t[0].dot(t[1].cross(t[2]));
-  }
-  return six_v / 6;
-}
-
-HandMesh rest_mesh(const CopvkHandModel& model) {
-  return pose_copvk_hand(model, std::vector<double>(45, 0.0));
-}
-
-// Uniform within `fraction` of each limit (the range scaled about the rest pose).
-std::vector<double> random_pose(const CopvkHandModel& model, std::mt19937& rng, double fraction) {
-  std::vector<double> theta(45);
-  for (int i = 0; i < 45; ++i) {
-    std::uniform_real_distribution<double> u(fraction * model.theta_min[i],
-                                             fraction * model.theta_max[i]);
-    theta[i] = u(rng);
-  }
-  return theta;
-}
-
-// --- Triangle-triangle intersection (Moller's interval test; coplanar pairs in 2D) -------------
-
-bool same_strict_sign(const std::array<double, 3>& d) {
-  return (d[0] > 0 && d[1] > 0 && d[2] > 0) || (d[0] < 0 && d[1] < 0 && d[2] < 0);
-}
-
-// Where the triangle crosses the other's plane, as an interval along the planes' common line:
-// `p` are the vertices' projections on that line, `d` their signed distances to the plane.
-std::array<double, 2> crossing_interval(const std::array<double, 3>& p,
-                                        const std::array<double, 3>& d) {
-  auto from_lone = [&](int lone, int a, int b) {
-    const double ta = p[lone] + (p[a] - p[lone]) * d[lone] / (d[lone] - d[a]);
-    const double tb = p[lone] + (p[b] - p[lone]) * d[lone] / (d[lone] - d[b]);
-    return std::array<double, 2>{std::min(ta, tb), std::max(ta, tb)};
-  };
-  if (d[0] * d[1] > 0) return from_lone(2, 0, 1);
-  if (d[0] * d[2] > 0) return from_lone(1, 0, 2);
-  if (d[1] * d[2] > 0 || d[0] != 0) return from_lone(0, 1, 2);
-  if (d[1] != 0) return from_lone(1, 0, 2);
-  return from_lone(2, 0, 1);
-}
-
-double orient_2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
-  const Eigen::Vector2d u = b - a, v = c - a;
-  return u.x() * v.y() - u.y() * v.x();
-}
-
-bool segments_meet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                   const Eigen::Vector2d& d) {
-  const double o1 = orient_2d(a, b, c), o2 = orient_2d(a, b, d);
-  const double o3 = orient_2d(c, d, a), o4 = orient_2d(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  auto on_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r,
-                       double o) {
-    return o == 0 && r.x() >= std::min(p.x(), q.x()) && r.x() <= std::max(p.x(), q.x()) &&
-           r.y() >= std::min(p.y(), q.y()) && r.y() <= std::max(p.y(), q.y());
-  };
-  return on_segment(a, b, c, o1) || on_segment(a, b, d, o2) || on_segment(c, d, a, o3) ||
-         on_segment(c, d, b, o4);
-}
-
-bool inside_2d(const std::array<Eigen::Vector2d, 3>& t, const Eigen::Vector2d& p) {
-  const double a = orient_2d(t[0], t[1], p), b = orient_2d(t[1], t[2], p),
-               c = orient_2d(t[2], t[0], p);
-  return (a >= 0 && b >= 0 && c >= 0) || (a <= 0 && b <= 0 && c <= 0);
-}
-
-bool coplanar_overlap(const Triangle& P, const Triangle& Q, const Vec3& n) {
-  int drop = 0;
-  n.cwiseAbs().maxCoeff(&drop);
-  const int u = (drop + 1) % 3, v = (drop + 2) % 3;
-  std::array<Eigen::Vector2d, 3> p, q;
-  for (int k = 0; k < 3; ++k) {
-    p[k] = {P[k][u], P[k][v]};
-    q[k] = {Q[k][u], Q[k][v]};
-  }
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      if (segments_meet(p[a], p[(a + 1) % 3], q[b], q[(b + 1) % 3])) return true;
-  return inside_2d(p, q[0]) || inside_2d(q, p[0]);
-}
-
-bool triangles_intersect(const Triangle& P, const Triangle& Q) {
-  const Vec3 np = (P[1] - P[0]).cross(P[2] - P[0]);
-  std::array<double, 3> dq;
-  for (int k = 0; k < 3; ++k) dq[k] = np.dot(Q[k] - P[0]);
-  if (same_strict_sign(dq)) return false;
-  const Vec3 nq = (Q[1] - Q[0]).cross(Q[2] - Q[0]);
-  std::array<double, 3> dp;
-  for (int k = 0; k < 3; ++k) dp[k] = nq.dot(P[k] - Q[0]);
-  if (same_strict_sign(dp)) return false;
-  if (dq[0] == 0 && dq[1] == 0 && dq[2] == 0) return coplanar_overlap(P, Q, np);
-  const Vec3 line = np.cross(nq);
-  std::array<double, 3> pp, pq;
-  for (int k = 0; k < 3; ++k) {
-    pp[k] = line.dot(P[k]);
-    pq[k] = line.dot(Q[k]);
-  }
-  const auto a = crossing_interval(pp, dp), b = crossing_interval(pq, dq);
-  return a[0] <= b[1] && b[0] <= a[1];
-}
-
-bool share_vertex(std::span<const std::uint32_t> faces, std::size_t f, std::size_t g) {
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b)
-      if (faces[3 * f + a] == faces[3 * g + b]) return true;
-  return false;
-}
-
-// Intersecting pairs among all pairs of faces that share no vertex. Pairs whose bounding boxes
-// are apart cannot intersect; a sweep along x skips them, every other pair gets the exact test.
-std::size_t self_intersections(const HandMesh& mesh) {
-  const std::size_t F = mesh.faces.size() / 3;
-  std::vector<Eigen::AlignedBox3d> box(F);
-  for (std::size_t f = 0; f < F; ++f)
-    for (const Vec3& p : triangle(mesh.vertices, mesh.faces, f)) box[f].extend(p);
-  std::vector<std::size_t> order(F);
-  for (std::size_t f = 0; f < F; ++f) order[f] = f;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return box[a].min().x() < box[b].min().x(); });
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < F; ++i)
-    for (std::size_t j = i + 1; j < F; ++j) {
-      const std::size_t f = order[i], g = order[j];
-      if (box[g].min().x() > box[f].max().x()) break;
-      if (!box[f].intersects(box[g]) || share_vertex(mesh.faces, f, g)) continue;
-      if (triangles_intersect(triangle(mesh.vertices, mesh.faces, f),
-                              triangle(mesh.vertices, mesh.faces, g)))
-        ++count;
-    }
-  return count;
-}
-
-// The generalised winding number of the mesh about p (1 inside, 0 outside), from the solid
-// angles of its triangles (Van Oosterom and Strackee).
-double winding_number(const HandMesh& mesh, const Vec3& p) {
-  double solid = 0;
-  for (std::size_t f = 0; f < mesh.faces.size() / 3; ++f) {
-    Triangle t = triangle(mesh.vertices, mesh.faces, f);
-    for (Vec3& v : t) v -= p;
-    const double la = t[0].norm(), lb = t[1].norm(), lc = t[2].norm();
-    const double numerator = t[0].dot(t[1].cross(t[2]));
-    const double denominator =
-        la * lb * lc + t[0].dot(t[1]) * lc + t[1].dot(t[2]) * la + t[2].dot(t[0]) * lb;
-    solid += 2 * std::atan2(numerator, denominator);
-  }
-  return solid / (4 * std::numbers::pi);
-}
 
 Vec3 centroid(std::span<const double> xyz, const std::vector<std::uint32_t>& region) {
   Vec3 sum = Vec3::Zero();
@@ -226,92 +46,6 @@ bool on_thumb(const SkinWeights& w) {
 }
 
 }  // namespace
-
-TEST_CASE("copvk hand: a closed, oriented, genus-0 2-manifold of about 800 vertices", "[hand]") {
-  const CopvkHandModel& m = right_hand();
-  const std::size_t V = m.vertex_count(), F = m.faces.size() / 3;
-  CHECK(V >= 700);
-  CHECK(V <= 900);
-  REQUIRE(m.faces.size() % 3 == 0);
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
-  std::vector<int> faces_at(V, 0);
-  for (std::size_t f = 0; f < F; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = m.faces[3 * f + k], b = m.faces[3 * f + (k + 1) % 3];
-      REQUIRE(a < V);
-      ++directed[{a, b}];
-      ++faces_at[a];
-    }
-  std::size_t unpaired = 0;
-  for (const auto& [edge, n] : directed) {
-    const auto back = directed.find({edge.second, edge.first});
-    if (n != 1 || back == directed.end() || back->second != 1) ++unpaired;
-  }
-  CHECK(unpaired == 0);
-  const std::size_t E = directed.size() / 2;
-  CHECK(long(V) - long(E) + long(F) == 2);
-  CHECK(std::count(faces_at.begin(), faces_at.end(), 0) == 0);
-
-  // Every vertex's faces form one fan (no pinched vertices).
-  std::size_t pinched = 0;
-  for (std::uint32_t v = 0; v < V; ++v) {
-    std::map<std::uint32_t, std::uint32_t> next;
-    for (std::size_t f = 0; f < F; ++f)
-      for (int k = 0; k < 3; ++k)
-        if (m.faces[3 * f + k] == v)
-          next[m.faces[3 * f + (k + 1) % 3]] = m.faces[3 * f + (k + 2) % 3];
-    std::uint32_t at = next.begin()->first;
-    int steps = 0;
-    do {
-      at = next.count(at) ? next[at] : V;
-      ++steps;
-    } while (at != next.begin()->first && at != V && steps <= faces_at[v]);
-    if (steps != faces_at[v] || at == V) ++pinched;
-  }
-  CHECK(pinched == 0);
-
-  double smallest_area = std::numeric_limits<double>::infinity();
-  for (std::size_t f = 0; f < F; ++f) {
-    const Triangle t = triangle(m.rest_vertices, m.faces, f);
-    smallest_area = std::min(smallest_area, 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm());
-  }
-  CHECK(smallest_area > 1e-7);  // 0.1 mm^2
-}
-
-TEST_CASE("copvk hand: outward orientation for both sides", "[hand]") {
-  const double right = signed_volume(right_hand().rest_vertices, right_hand().faces);
-  const double left = signed_volume(left_hand().rest_vertices, left_hand().faces);
-  CHECK(right > 0.0002);  // 200 ml
-  CHECK(left == Approx(right).epsilon(1e-12));
-}
-
-TEST_CASE("copvk hand: no self-intersection at rest, in the grasps and in random poses", "[hand]") {
-  const CopvkHandModel& m = right_hand();
-  CHECK(self_intersections(rest_mesh(m)) == 0);
-  CHECK(self_intersections(pose_copvk_hand(m, copvk_hand_pose_open())) == 0);
-  for (double closure : {0.0, 0.5, 1.0}) {
-    INFO("power grasp closure " << closure);
-    CHECK(self_intersections(pose_copvk_hand(m, copvk_hand_pose_power_grasp(closure))) == 0);
-  }
-  std::mt19937 rng(1);
-  for (int k = 0; k < 20; ++k) {
-    INFO("random pose " << k);
-    CHECK(self_intersections(pose_copvk_hand(m, random_pose(m, rng, 0.6))) == 0);
-  }
-}
-
-TEST_CASE("copvk hand: the intersection test finds crossing and touching triangles", "[hand]") {
-  const Triangle a = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
-  CHECK(triangles_intersect(a, {Vec3(0.2, 0.2, -1), Vec3(0.2, 0.2, 1), Vec3(0.3, 0.1, 1)}));
-  CHECK_FALSE(triangles_intersect(a, {Vec3(2, 2, -1), Vec3(2, 2, 1), Vec3(3, 1, 1)}));
-  CHECK_FALSE(triangles_intersect(a, {Vec3(0, 0, 0.1), Vec3(1, 0, 0.1), Vec3(0, 1, 0.2)}));
-  CHECK(triangles_intersect(a, {Vec3(0.5, -0.5, 0), Vec3(0.5, 0.5, 0), Vec3(1.5, 0, 0)}));
-  CHECK_FALSE(triangles_intersect(a, {Vec3(2, 0, 0), Vec3(3, 0, 0), Vec3(2, 1, 0)}));
-  // An index finger folded back on itself at the PIP, far past its limit, is found.
-  std::vector<double> theta(45, 0.0);
-  theta[4] = 3.0;
-  CHECK(self_intersections(pose_copvk_hand(right_hand(), theta)) > 0);
-}
 
 TEST_CASE("copvk hand: adult proportions", "[hand]") {
   const CopvkHandModel& m = right_hand();
@@ -580,22 +314,4 @@ TEST_CASE("copvk hand: the power grasp wraps a 7.5 cm cylinder", "[hand]") {
   // Open, the pads are well away from it.
   const HandMesh open = pose_copvk_hand(m, copvk_hand_pose_power_grasp(0.0));
   CHECK(-depth(centroid(open.vertices, open.contact_regions[2])) > 0.03);
-}
-
-TEST_CASE("copvk hand: normals are unit and point outward", "[hand]") {
-  const CopvkHandModel& m = right_hand();
-  for (const HandMesh& mesh : {rest_mesh(m), pose_copvk_hand(m, copvk_hand_pose_power_grasp(1.0)),
-                               rest_mesh(left_hand())}) {
-    REQUIRE(mesh.normals.size() == mesh.vertices.size());
-    std::size_t wrong = 0;
-    for (std::size_t v = 0; v < m.vertex_count(); ++v) {
-      const Vec3 n = normal(mesh, v), p = point(mesh.vertices, v);
-      CHECK(std::abs(n.norm() - 1) < 1e-5);
-      // Just outside along the normal the winding number is 0, just inside it is 1.
-      const bool outward =
-          winding_number(mesh, p + 5e-4 * n) < 0.5 && winding_number(mesh, p - 5e-4 * n) > 0.5;
-      wrong += !outward;
-    }
-    CHECK(wrong == 0);
-  }
 }

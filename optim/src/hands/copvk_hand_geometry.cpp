@@ -6,196 +6,19 @@
 #include <numbers>
 #include <utility>
 
+#include "copvk_hand_digits.h"
+
 namespace copvk {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
-using Affine = Eigen::Matrix4d;
+using namespace hand_build;
 
-constexpr std::uint32_t kWrist = 0;
-constexpr int kRing = 10;                    // vertices of a digit's cross-section
 constexpr int kColumns = 16;                 // palm columns across, 4 under each finger
 constexpr int kPalmRing = 2 * kColumns + 2;  // palm cross-section: 2 rows and 2 sides
 constexpr int kKnuckleRing = 6;              // palm rings 0 (wrist) .. 6 (knuckles)
 constexpr int kRimRing = kKnuckleRing + 1;   // the distal cap's rim, the fingers' bases
 constexpr std::array<int, 3> kThumbPatchAround = {32, 33, 0};  // radial-palmar corner
 constexpr int kThumbPatchFirstRing = 1;                        // the patch spans palm rings 1..4
-constexpr double kCapS = -0.003;                               // a finger's base, from its MCP
-
-// A vertex's skin while building: (1 - t) on joint a, t on joint b.
-struct Blend {
-  std::uint32_t a = kWrist, b = kWrist;
-  double t = 0;
-};
-
-// A cross-section's half-sizes at distance s along a digit (piecewise linear between stations).
-struct Station {
-  double s, half_side, half_up;
-};
-
-struct DigitSpec {
-  std::array<std::uint32_t, 3> joints;  // proximal to distal
-  Vec3 origin;                          // the first joint's rest position
-  Mat3 axes;                            // anatomical rest frame, shared by the digit's joints
-  Mat3 section;                         // columns: along the digit, side, up
-  std::array<double, 3> joint_s;        // the joints' distances from the first one
-  std::array<std::array<double, 2>, 3> zones;  // where each joint's weight ramps from 0 to 1
-  std::vector<Station> profile;
-  std::vector<double> ring_s;  // rings from the base to the dome's start
-  double tip_s;
-};
-
-Mat3 rotation_z(double angle) { return Eigen::AngleAxisd(angle, Vec3::UnitZ()).toRotationMatrix(); }
-
-struct FingerShape {
-  std::uint32_t first_joint;
-  Vec3 mcp;
-  double spread;                  // rest direction's angle from +x toward +y
-  std::array<double, 3> lengths;  // MCP-PIP, PIP-DIP, DIP-tip
-  double width, height;           // at the base
-  std::array<double, 3> blend;    // half-widths of the MCP, PIP and DIP zones
-};
-
-// Pinky, ring, middle, index: the order of the palm's columns (+y).
-std::array<FingerShape, 4> finger_shapes() {
-  return {{
-      {7,
-       {0.0810, -0.0435, 0},
-       -0.24,
-       {0.031, 0.019, 0.019},
-       0.0165,
-       0.0155,
-       {0.010, 0.0095, 0.0065}},
-      {10,
-       {0.0915, -0.0225, 0},
-       -0.12,
-       {0.040, 0.026, 0.021},
-       0.0185,
-       0.0175,
-       {0.011, 0.012, 0.0075}},
-      {4, {0.095, 0, 0}, 0.0, {0.044, 0.027, 0.0205}, 0.0200, 0.0185, {0.011, 0.012, 0.0075}},
-      {1, {0.0915, 0.0225, 0}, 0.12, {0.040, 0.024, 0.020}, 0.0195, 0.0180, {0.011, 0.012, 0.0075}},
-  }};
-}
-
-std::vector<Station> finger_profile(const FingerShape& f) {
-  const double a = f.width / 2, b = f.height / 2;
-  const double pip = f.lengths[0], dip = pip + f.lengths[1], tip = dip + f.lengths[2];
-  return {{kCapS, a, b},
-          {pip, 0.92 * a, 0.90 * b},
-          {dip, 0.85 * a, 0.80 * b},
-          {tip, 0.80 * a, 0.74 * b}};
-}
-
-DigitSpec finger_spec(const FingerShape& f) {
-  DigitSpec d;
-  d.joints = {f.first_joint, f.first_joint + 1, f.first_joint + 2};
-  d.origin = f.mcp;
-  d.axes = rotation_z(f.spread);
-  d.section = d.axes;
-  const double pip = f.lengths[0], dip = pip + f.lengths[1];
-  d.joint_s = {0, pip, dip};
-  for (int k = 0; k < 3; ++k) d.zones[k] = {d.joint_s[k] - f.blend[k], d.joint_s[k] + f.blend[k]};
-  d.profile = finger_profile(f);
-  d.tip_s = dip + f.lengths[2];
-  const double dome_start = d.tip_s - 1.15 * d.profile.back().half_up;
-  d.ring_s = {0.004, f.blend[0],       pip - f.blend[1], pip, pip + f.blend[1], dip - f.blend[2],
-              dip,   dip + f.blend[2], dome_start};
-  return d;
-}
-
-// The metacarpal's direction; the phalanges turn forward from it at rest (bend_thumb_at_rest).
-Vec3 thumb_direction() { return Vec3(0.5, 0.8, -0.3).normalized(); }
-
-// Columns: along the thumb, its flexion axis, its abduction axis. Flexion turns the thumb toward
-// its pad, which faces the palm and the index finger.
-Mat3 thumb_axes() {
-  const Vec3 x = thumb_direction();
-  const Vec3 pad_hint(0, -1, -0.3);
-  const Vec3 pad = (pad_hint - pad_hint.dot(x) * x).normalized();
-  const Vec3 z = -pad;
-  Mat3 m;
-  m << x, z.cross(x), z;
-  return m;
-}
-
-// The cross-section's side axis points back toward the wrist, matching the order of the thumb's
-// base patch on the palm.
-Mat3 thumb_section() {
-  const Vec3 x = thumb_direction();
-  const Vec3 back = -Vec3::UnitX();
-  const Vec3 side = (back - back.dot(x) * x).normalized();
-  Mat3 m;
-  m << x, side, x.cross(side);
-  return m;
-}
-
-DigitSpec thumb_spec() {
-  DigitSpec d;
-  d.joints = {13, 14, 15};
-  d.origin = Vec3(0.020, 0.022, -0.010);
-  d.axes = thumb_axes();
-  d.section = thumb_section();
-  d.joint_s = {0, 0.044, 0.075};
-  d.zones = {{{0.008, 0.036}, {0.036, 0.052}, {0.0675, 0.0825}}};
-  d.profile = {{0.022, 0.0135, 0.0115},
-               {0.036, 0.0115, 0.0100},
-               {0.044, 0.0112, 0.0098},
-               {0.075, 0.0098, 0.0082},
-               {0.101, 0.0090, 0.0072}};
-  d.tip_s = 0.101;
-  d.ring_s = {0.022, 0.036, 0.044, 0.052, 0.0675, 0.075, 0.0825, 0.091};
-  return d;
-}
-
-std::array<double, 2> half_sizes(const DigitSpec& d, double s) {
-  const auto& p = d.profile;
-  if (s <= p.front().s) return {p.front().half_side, p.front().half_up};
-  for (std::size_t k = 1; k < p.size(); ++k) {
-    if (s > p[k].s) continue;
-    const double t = (s - p[k - 1].s) / (p[k].s - p[k - 1].s);
-    return {std::lerp(p[k - 1].half_side, p[k].half_side, t),
-            std::lerp(p[k - 1].half_up, p[k].half_up, t)};
-  }
-  return {p.back().half_side, p.back().half_up};
-}
-
-// A ring across a digit at distance s along it: the cross-section at `section_s`, scaled.
-struct RingPlace {
-  double s, section_s, scale;
-};
-
-Vec3 digit_point(const DigitSpec& d, RingPlace place, int j) {
-  const double angle = 2 * std::numbers::pi * j / kRing;
-  const auto [a, b] = half_sizes(d, place.section_s);
-  return d.origin + place.s * d.section.col(0) +
-         place.scale *
-             (a * std::cos(angle) * d.section.col(1) + b * std::sin(angle) * d.section.col(2));
-}
-
-Vec3 digit_point(const DigitSpec& d, double s, int j) { return digit_point(d, {s, s, 1.0}, j); }
-
-// The rings from the base to the tip: ring_s, then a dome of two rings.
-std::vector<RingPlace> digit_rings(const DigitSpec& d) {
-  std::vector<RingPlace> rings;
-  for (double s : d.ring_s) rings.push_back({s, s, 1.0});
-  const double dome_start = d.ring_s.back(), dome = d.tip_s - dome_start;
-  for (double angle : {std::numbers::pi / 6, std::numbers::pi / 3})
-    rings.push_back({dome_start + dome * std::sin(angle), dome_start, std::cos(angle)});
-  return rings;
-}
-
-Blend digit_blend(const DigitSpec& d, double s) {
-  std::uint32_t previous = kWrist;
-  for (int k = 0; k < 3; ++k) {
-    const auto [lo, hi] = d.zones[k];
-    if (s <= lo) return {previous, previous, 0};
-    if (s < hi) return {previous, d.joints[k], (s - lo) / (hi - lo)};
-    previous = d.joints[k];
-  }
-  return {previous, previous, 0};
-}
 
 class MeshBuilder {
  public:
@@ -309,11 +132,7 @@ Vec3 palm_point(const std::array<DigitSpec, 4>& fingers, int ring, GridPoint g) 
 
 class HandBuilder {
  public:
-  HandBuilder() {
-    const auto shapes = finger_shapes();
-    for (int p = 0; p < 4; ++p) fingers_[p] = finger_spec(shapes[p]);
-    thumb_ = thumb_spec();
-  }
+  HandBuilder() : fingers_(finger_specs()), thumb_(thumb_spec()) {}
 
   void build() {
     add_palm_rings();
