@@ -1,5 +1,5 @@
 // glTF 2.0, as .glb when the input starts with the binary magic, else as .gltf
-// (apps/io/mesh_gltf.cpp, tinygltf underneath).
+// (apps/io/mesh_gltf.cpp over apps/io/gltf_file.cpp, tinygltf underneath).
 #include <cstring>
 #include <string>
 #include <vector>

@@ -16,6 +16,7 @@ copvk_app_library(io SOURCES
   input_file.cpp
   load_mesh.cpp
   mesh_gltf.cpp
+  gltf_file.cpp
   mesh_obj.cpp
   npy.cpp
   npz.cpp
@@ -26,6 +27,8 @@ copvk_app_library(io SOURCES
   write_obj.cpp
   PUBLIC copvk::engine copvk::optim
   PRIVATE PkgConfig::OIIO nlohmann_json::nlohmann_json ZLIB::ZLIB OpenSSL::Crypto)
-# tinygltf is compiled from its header in mesh_gltf.cpp (TINYGLTF_IMPLEMENTATION), without
-# stb_image, so the prebuilt libtinygltf is not linked.
+# tinygltf is compiled from its header in gltf_file.cpp (TINYGLTF_IMPLEMENTATION), without
+# stb_image, so the prebuilt libtinygltf is not linked. It stays out of unity batches, where
+# another source could include the header first without the implementation.
 target_include_directories(copvk_io SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+set_source_files_properties(gltf_file.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
