@@ -17,6 +17,7 @@ set(copvk_test_files
   test_synth.cpp
   test_grasps.cpp
   test_hit_bundle.cpp
+  test_hit_bundle_errors.cpp
   test_segment_solver.cpp
   test_silhouette_forward.cpp
   test_silhouette_backward.cpp
