@@ -382,16 +382,20 @@ TEST_CASE("run files: segments.json, run.json and DONE", "[results]") {
                     Contains("no chosen initialisation"));
 }
 
-TEST_CASE("progress: JSON lines off a terminal, a bar on one, nothing on request", "[results]") {
+TEST_CASE("progress: a line per visit off a terminal, a bar on one, JSON lines on request",
+          "[results]") {
   CHECK(results::parse_progress_mode("jsonl") == results::ProgressMode::Jsonl);
+  CHECK(results::parse_progress_mode("lines") == results::ProgressMode::Lines);
   CHECK_THAT(test::error_message([] { results::parse_progress_mode("loud"); }),
-             Contains("--progress: expected auto, bar, jsonl or none, got 'loud'"));
+             Contains("--progress: expected auto, bar, lines, jsonl or none, got 'loud'"));
+  // Visits 1 and 2 of 5 (segment 3, stable), `steps` steps each.
   const auto capture = [](results::ProgressMode mode, int steps) {
     std::FILE* f = std::tmpfile();
     {
       results::Progress p(mode, f);
-      for (int s = 1; s <= steps; ++s)
-        p.update({"step", 2, 5, "stable", std::size_t(s), std::size_t(steps), 11, 1.5});
+      for (std::size_t visit = 1; visit <= 2; ++visit)
+        for (int s = 1; s <= steps; ++s)
+          p.update({visit, 5, 3, "stable", std::size_t(s), std::size_t(steps), 11, 1.5});
       p.finish("5 segments done");
     }
     std::rewind(f);
@@ -400,17 +404,27 @@ TEST_CASE("progress: JSON lines off a terminal, a bar on one, nothing on request
     std::fclose(f);
     return text;
   };
-  // A temporary file is not a terminal: auto means JSON lines, one per event.
+  const auto count = [](const std::string& text, char c) {
+    return std::count(text.begin(), text.end(), c);
+  };
+  // A temporary file is not a terminal: auto means one plain line per visit.
   const std::string lines = capture(results::ProgressMode::Auto, 3);
-  CHECK(std::count(lines.begin(), lines.end(), '\n') == 4);
-  const auto first = nlohmann::json::parse(lines.substr(0, lines.find('\n')));
+  CHECK(count(lines, '\n') == 3);
+  CHECK(count(lines, '\r') == 0);
+  CHECK_THAT(lines, Contains("visit 1/5: segment 3 (stable), 3 steps, 11 starts, E 1.5") &&
+                        Contains("left\nvisit 2/5") && Contains("5 segments done\n"));
+  const std::string json = capture(results::ProgressMode::Jsonl, 3);
+  CHECK(count(json, '\n') == 7);
+  const auto first = nlohmann::json::parse(json.substr(0, json.find('\n')));
   CHECK(first["event"] == "step");
-  CHECK(first["segment"] == 2);
+  CHECK(first["visit"] == 1);
+  CHECK(first["segment"] == 3);
   CHECK(first["steps"] == 3);
-  CHECK_THAT(lines, Contains("\"event\":\"done\""));
+  CHECK_THAT(json, Contains("\"event\":\"done\""));
   const std::string bar = capture(results::ProgressMode::Bar, 200);
-  CHECK_THAT(bar, Contains("\rsegment 2/5 stable") && Contains("step 200/200") &&
-                      Contains("[####################]") && Contains("5 segments done\n"));
-  CHECK(std::count(bar.begin(), bar.end(), '\r') < 50);  // throttled, not 200 redraws
+  CHECK_THAT(bar, Contains("\rvisit 2/5 segment 3 stable") && Contains("step 200/200") &&
+                      Contains("[####################]") && Contains(" left") &&
+                      Contains("5 segments done\n"));
+  CHECK(count(bar, '\r') < 50);  // throttled, not 400 redraws
   CHECK(capture(results::ProgressMode::None, 3).empty());
 }

@@ -47,7 +47,9 @@ void add_run_command(CLI::App& app) {
                   "share/copvk/priors/epic_synth_priors.json, '' for rotations spread over SO(3)")
       ->capture_default_str();
   cmd->add_option("--device", a->device, "Vulkan device (see `copvk devices`)");
-  cmd->add_option("--progress", a->progress, "auto, bar, jsonl or none");
+  cmd->add_option("--progress", a->progress,
+                  "auto (a bar on a terminal, else a line per segment visit), bar, lines, jsonl (a "
+                  "JSON object per step) or none");
   cmd->callback([a] {
     const auto start = std::chrono::steady_clock::now();
     cop::CopSettings settings = a->solver.parsed();
@@ -79,7 +81,7 @@ void add_run_command(CLI::App& app) {
     const cop::Timeline timeline = hit::timeline(bundle);
     const auto result = cop::run_cop(context, timeline, settings, [&](const cop::CopProgress& p) {
       stop_if_interrupted();
-      progress.update({"step", p.visit, p.visits,
+      progress.update({p.visit, p.visits, p.segment,
                        hit::segment_type_name(bundle.segments[p.segment].type), std::size_t(p.step),
                        std::size_t(p.steps), p.starts, p.best_total});
     });

@@ -10,6 +10,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"copvk: object poses along hand interaction timelines, on any Vulkan device"};
   app.require_subcommand(1);
+  // Every option's --help line shows its default; subcommands inherit this when created.
+  app.option_defaults()->always_capture_default();
   copvk::cli::add_devices_command(app);
   copvk::cli::add_render_command(app);
   copvk::cli::add_bench_command(app);

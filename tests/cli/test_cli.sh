@@ -33,6 +33,10 @@ interrupt_after() {
   grep -q "copvk: interrupted" "$dir/int" || fail "interrupted copvk $* did not say so: $(cat "$dir/int")"
 }
 pose="1,0,0,0,0,1,0,0,0,0,1,0.3,0,0,0,1"
+# --help shows each option's default.
+run 0 "--iters INT:INT in \[0 - 100000\]=200" run --help
+run 0 "--progress TEXT=auto" run --help
+run 0 "--seed UINT=1" synth --help
 run 0 "chosen:" devices
 run 0 "wrote" render --mesh "$mesh" --K 300,300,32,24 --size 64,48 --pose "$pose" --out "$dir/s.png"
 [ -s "$dir/s.png" ] || fail "no PNG written"
