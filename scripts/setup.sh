@@ -7,7 +7,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libeigen3-dev libtinygltf-dev libopenimageio-dev libmeshoptimizer-dev
   catch2 libcli11-dev nlohmann-json3-dev
-  zlib1g-dev libssl-dev python3-numpy python3-scipy
+  zlib1g-dev libssl-dev python3-numpy python3-scipy python3-yaml
   clang libclang-rt-14-dev llvm-14
 )
 missing=()

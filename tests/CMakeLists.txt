@@ -18,6 +18,7 @@ set(copvk_test_files
   test_grasps.cpp
   test_hit_bundle.cpp
   test_hit_bundle_errors.cpp
+  test_batch.cpp
   test_segment_solver.cpp
   test_silhouette_forward.cpp
   test_silhouette_backward.cpp
@@ -69,7 +70,7 @@ target_include_directories(copvk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${PROJECT_SOURCE_DIR}/engine/src)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit copvk::results copvk::synth copvk::eval copvk::hot3d copvk::cop copvk::outputs copvk::hitbench Catch2::Catch2
+target_link_libraries(copvk_tests PRIVATE copvk_reference copvk::engine copvk::optim copvk::io copvk::hit copvk::results copvk::synth copvk::eval copvk::hot3d copvk::cop copvk::outputs copvk::hitbench copvk::batch Catch2::Catch2
                       nlohmann_json::nlohmann_json ZLIB::ZLIB)
 
 # Every test runs with the Khronos validation layer; any message fails it (test_main.cpp).
@@ -114,6 +115,13 @@ else()
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:copvk>
                             ${PROJECT_SOURCE_DIR}/assets/sample_mug.obj)
   set_tests_properties(cli PROPERTIES LABELS engine ENVIRONMENT "${test_environment}")
+
+  add_test(NAME cli_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.sh $<TARGET_FILE:copvk>)
+  set_tests_properties(cli_batch PROPERTIES LABELS engine ENVIRONMENT "${test_environment}")
+
+  add_test(NAME deploy_manifests
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_deploy.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(deploy_manifests PROPERTIES LABELS engine)
 
   add_test(NAME find_package
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}

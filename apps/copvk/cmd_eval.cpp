@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -12,6 +13,7 @@
 #include "interrupt.h"
 #include "io/atomic_file.h"
 #include "results/read_poses.h"
+#include "run_bundle.h"
 
 namespace copvk::cli {
 namespace {
@@ -31,6 +33,33 @@ fs::path poses_file(const fs::path& out) {
   return out / "poses.json";
 }
 
+// A batch's finished outputs (OUT/<name>/ with DONE) paired with the bundles their DONE names,
+// sorted by name; the others are named in a warning.
+std::vector<std::string> batch_pairs(const fs::path& batch_out) {
+  if (!fs::is_directory(batch_out))
+    fail_input(batch_out.string() + ": expected a batch's output directory (copvk batch -o)");
+  std::vector<fs::path> outputs;
+  for (const auto& entry : fs::directory_iterator(batch_out))
+    if (entry.is_directory() && entry.path().filename().string().front() != '.')
+      outputs.push_back(entry.path());
+  std::sort(outputs.begin(), outputs.end());
+  std::vector<std::string> pairs;
+  for (const fs::path& out : outputs) {
+    const nlohmann::json done = read_done(out);
+    if (done.is_object() && done.contains("bundle") && done["bundle"].is_string()) {
+      pairs.push_back(out.string());
+      pairs.push_back(done["bundle"].get<std::string>());
+    } else {
+      std::cerr << "copvk: warning: " << out.string() << ": not evaluated ("
+                << (fs::exists(out / "FAILED") ? "its run failed, see FAILED"
+                                               : "no DONE naming its bundle: unfinished")
+                << ")\n";
+    }
+  }
+  if (pairs.empty()) fail_input(batch_out.string() + ": no finished output to evaluate");
+  return pairs;
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
@@ -40,15 +69,21 @@ void add_eval_command(CLI::App& app) {
   auto pairs = std::make_shared<std::vector<std::string>>();
   auto json_out = std::make_shared<std::string>();
   auto device = std::make_shared<std::string>();
+  auto batches = std::make_shared<std::vector<std::string>>();
   cmd->add_option("OUT HIT_DIR", *pairs,
                   "A run's output directory (or its poses.json) and the bundle it was made "
-                  "from; more pairs are summarised together, per category too")
-      ->required();
+                  "from; more pairs are summarised together, per category too");
+  cmd->add_option("--batch", *batches,
+                  "A batch's output directory (copvk batch -o): every finished OUT/<name>/ with "
+                  "the bundle its DONE names");
   cmd->add_option("--json", *json_out, "Also write the metrics as JSON to this file");
   cmd->add_option("--device", *device, "Vulkan device for the IoU renders (see `copvk devices`)");
   auto load = std::make_shared<hit::LoadOptions>();
   add_bundle_options(*cmd, *load);
-  cmd->callback([pairs, json_out, device, load] {
+  cmd->callback([pairs, batches, json_out, device, load] {
+    for (const std::string& b : *batches)
+      for (std::string& p : batch_pairs(b)) pairs->push_back(std::move(p));
+    if (pairs->empty()) fail_input("eval: expected pairs of OUT HIT_DIR, or --batch OUT");
     if (pairs->size() % 2 != 0)
       fail_input("eval: expected pairs of OUT HIT_DIR; " + pairs->back() + " has no bundle");
     ContextOptions options;

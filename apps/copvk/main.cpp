@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "copvk/engine/error.h"
+#include "exit_codes.h"
 #include "interrupt.h"
 
 int main(int argc, char** argv) {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   copvk::cli::add_import_hot3d_sample_command(app);
   copvk::cli::add_eval_command(app);
   copvk::cli::add_run_command(app);
+  copvk::cli::add_batch_command(app);
   copvk::cli::add_priors_command(app);
   copvk::cli::add_hitbench_command(app);
   copvk::cli::install_interrupt_handler();
@@ -31,26 +33,22 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const copvk::cli::Interrupted&) {
     std::cerr << "copvk: interrupted\n";
-    return 130;
+    return copvk::cli::kExitInterrupted;
+  } catch (const copvk::cli::BatchIncomplete& e) {
+    std::cerr << "copvk: " << e.what() << "\n";
+    return copvk::cli::kExitBatchIncomplete;
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? 0 : copvk::cli::kExitInvalidInput;
   } catch (const copvk::Error& e) {
     std::cerr << "copvk: error: " << e.what() << "\n";
-    switch (e.kind()) {
-      case copvk::ErrorKind::InvalidInput:
-        return 2;
-      case copvk::ErrorKind::Device:
-        return 3;
-      case copvk::ErrorKind::Numerical:
-        return 4;
-    }
+    return copvk::cli::exit_code(e);
   } catch (const std::bad_alloc&) {
     std::cerr << "copvk: error: out of memory (inputs within docs/format.md's limits can still "
                  "need more than this machine has; try a smaller --render-size or --frames)\n";
-    return 5;
+    return copvk::cli::kExitOutOfMemory;
   } catch (const std::exception& e) {
     std::cerr << "copvk: error: internal error, please report it: " << e.what() << "\n";
-    return 1;
+    return copvk::cli::kExitInternal;
   }
   return 0;
 }

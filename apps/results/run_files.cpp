@@ -33,8 +33,8 @@ RunOutput::RunOutput(const fs::path& out) : staged_(non_empty(out), output_marke
   io::write_text_file_atomic(dir() / kOutputMarker, "a copvk run's output (docs/format.md)\n");
 }
 
-void RunOutput::finish() {
-  write_done(dir());
+void RunOutput::finish(const nlohmann::json& record) {
+  write_done(dir(), record);
   staged_.commit();
 }
 
@@ -87,6 +87,22 @@ void write_run_json(const fs::path& file, const RunInfo& run) {
                                        "\n");
 }
 
-void write_done(const fs::path& out) { io::write_text_file_atomic(out / "DONE", "complete\n"); }
+void write_done(const fs::path& out, const nlohmann::json& record) {
+  io::write_text_file_atomic(out / "DONE", record.is_null() ? "complete\n" : record.dump(1) + "\n");
+}
+
+bool write_failed(const fs::path& out, const nlohmann::json& record) {
+  std::error_code ec;
+  const bool fresh = !fs::exists(out, ec) || (fs::is_directory(out, ec) && fs::is_empty(out, ec));
+  if (!fresh && !(fs::is_directory(out, ec) && fs::exists(out / output_marker(out), ec)))
+    return false;
+  fs::create_directories(out, ec);
+  if (ec) return false;
+  if (fresh)
+    io::write_text_file_atomic(out / kOutputMarker, "a copvk run's output (docs/format.md)\n");
+  fs::remove(out / "DONE", ec);
+  io::write_text_file_atomic(out / "FAILED", record.dump(1) + "\n");
+  return true;
+}
 
 }  // namespace copvk::results

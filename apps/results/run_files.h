@@ -56,8 +56,9 @@ class RunOutput {
   explicit RunOutput(const std::filesystem::path& out);
 
   const std::filesystem::path& dir() const { return staged_.path(); }
-  // Writes DONE, last, and puts the output in OUT's place.
-  void finish();
+  // Writes DONE, last (holding `record` as JSON where it is given, else "complete"), and puts
+  // the output in OUT's place.
+  void finish(const nlohmann::json& record = {});
 
  private:
   io::StagedDirectory staged_;
@@ -65,6 +66,10 @@ class RunOutput {
 void write_segments_json(const std::filesystem::path& file,
                          const std::vector<SegmentReport>& segments);
 void write_run_json(const std::filesystem::path& file, const RunInfo& run);
-void write_done(const std::filesystem::path& out);
+void write_done(const std::filesystem::path& out, const nlohmann::json& record = {});
+// Marks OUT as an output whose run failed: OUT/FAILED holds `record` and OUT/DONE is removed,
+// so that eval refuses it and a later run replaces it. OUT is made, with the output marker,
+// where it is missing or empty. Returns false, writing nothing, where OUT is not a run's output.
+bool write_failed(const std::filesystem::path& out, const nlohmann::json& record);
 
 }  // namespace copvk::results
