@@ -119,6 +119,11 @@ else()
   add_test(NAME cli_batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.sh $<TARGET_FILE:copvk>)
   set_tests_properties(cli_batch PROPERTIES LABELS engine ENVIRONMENT "${test_environment}")
 
+  add_test(NAME slurm_batch
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.sh $<TARGET_FILE:copvk> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_batch PROPERTIES LABELS slurm ENVIRONMENT "${test_environment}"
+                       SKIP_RETURN_CODE 77)
+
   add_test(NAME deploy_manifests
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_deploy.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(deploy_manifests PROPERTIES LABELS engine)
