@@ -1,6 +1,7 @@
 #!/bin/bash
-# Makes docs/images/synth_frames.png: frames of a generated sample with its masks drawn over
-# them. Needs a built copvk (build/apps/copvk/copvk), oiiotool (openimageio-tools) and
+# Makes docs/images/synth_frames.png (frames of a generated sample with its masks drawn over
+# them) and docs/images/report.png (the demo's report in Chromium).
+# Needs a built copvk (build/apps/copvk/copvk), oiiotool (openimageio-tools) and
 # python3-numpy.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,4 +50,15 @@ if [ -d "$quest" ]; then
   "$copvk" umetrack-overlay "$quest" --frame 7 --camera camera-slam-right -o "$work/right.png"
   oiiotool "$work/left.png" "$work/right.png" --mosaic 2x1 --resize 50% -o docs/images/umetrack_overlay.png
   echo "wrote docs/images/umetrack_overlay.png"
+fi
+
+# docs/images/report.png: the top of the demo's report (scripts/demo.sh writes it), as headless
+# Chromium draws it.
+if [[ -f out/demo/report.html ]]; then
+  chromium --headless=new --no-sandbox --disable-gpu --hide-scrollbars \
+    --user-data-dir="$work/chromium" --window-size=1000,1500 \
+    --screenshot="$PWD/docs/images/report.png" "file://$PWD/out/demo/report.html" 2>/dev/null
+  echo "wrote docs/images/report.png"
+else
+  echo "docs_pictures.sh: run scripts/demo.sh first for docs/images/report.png" >&2
 fi

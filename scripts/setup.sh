@@ -9,7 +9,7 @@ packages=(
   catch2 libcli11-dev nlohmann-json3-dev
   zlib1g-dev libssl-dev python3-numpy python3-scipy python3-yaml
   clang libclang-rt-14-dev llvm-14
-  slurm-wlm munge
+  slurm-wlm munge chromium
 )
 missing=()
 for p in "${packages[@]}"; do

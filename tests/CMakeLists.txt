@@ -124,6 +124,11 @@ else()
   set_tests_properties(slurm_batch PROPERTIES LABELS slurm ENVIRONMENT "${test_environment}"
                        SKIP_RETURN_CODE 77)
 
+  add_test(NAME report_chromium
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.sh $<TARGET_FILE:copvk>)
+  set_tests_properties(report_chromium PROPERTIES LABELS engine ENVIRONMENT "${test_environment}"
+                       SKIP_RETURN_CODE 77)
+
   add_test(NAME deploy_manifests
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_deploy.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(deploy_manifests PROPERTIES LABELS engine)

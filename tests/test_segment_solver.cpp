@@ -202,6 +202,10 @@ TEST_CASE("segment solver: a static object is found from its masks, starts batch
   CHECK(together[0].zeroed_gradients == 0);
 
   CHECK(together[0].steps == 150);
+  // The energy at every step: as many as the steps, falling from the start to near the end's.
+  REQUIRE(together[0].energy_trace.size() == 150);
+  CHECK(together[0].energy_trace.front() > 2 * together[0].energy_trace.back());
+  CHECK(together[0].energy_trace.back() == Approx(together[0].total).epsilon(0.2));
 
   // Dropping losers: after 20 steps only the start with the higher IoU goes on.
   SolverSettings pruned = settings;
@@ -209,6 +213,7 @@ TEST_CASE("segment solver: a static object is found from its masks, starts batch
   pruned.keep = 1;
   const auto kept = solve_segment(energies, std::vector{far, near}, pruned);
   CHECK(kept[0].steps == 20);
+  CHECK(kept[0].energy_trace.size() == 20);
   CHECK(kept[0].dropped);
   CHECK(kept[1].steps == 150);
   CHECK_FALSE(kept[1].dropped);

@@ -27,11 +27,13 @@ add_executable(copvk
   cmd_run.cpp
   run_bundle.cpp
   cmd_batch.cpp
+  batch_outputs.cpp
+  cmd_report.cpp
   solver_options.cpp
   cmd_priors.cpp
   cmd_hitbench.cpp
   shipped_data.cpp)
-target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop copvk::outputs copvk::hitbench copvk::batch CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(copvk PRIVATE copvk::engine copvk::optim copvk::io copvk::hit copvk::synth copvk::hot3d copvk::eval copvk::cop copvk::outputs copvk::hitbench copvk::batch copvk::report CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(copvk PRIVATE COPVK_VERSION="${PROJECT_VERSION}")
 target_include_directories(copvk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(copvk PRIVATE -Wall -Wextra)

@@ -1,7 +1,7 @@
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
+#include "batch_outputs.h"
 #include "bundle_options.h"
 #include "commands.h"
 #include "copvk/engine/context.h"
@@ -13,7 +13,6 @@
 #include "interrupt.h"
 #include "io/atomic_file.h"
 #include "results/read_poses.h"
-#include "run_bundle.h"
 
 namespace copvk::cli {
 namespace {
@@ -31,33 +30,6 @@ fs::path poses_file(const fs::path& out) {
     fail_input(out.string() +
                ": no DONE file: the run was interrupted or failed, so its poses are incomplete");
   return out / "poses.json";
-}
-
-// A batch's finished outputs (OUT/<name>/ with DONE) paired with the bundles their DONE names,
-// sorted by name; the others are named in a warning.
-std::vector<std::string> batch_pairs(const fs::path& batch_out) {
-  if (!fs::is_directory(batch_out))
-    fail_input(batch_out.string() + ": expected a batch's output directory (copvk batch -o)");
-  std::vector<fs::path> outputs;
-  for (const auto& entry : fs::directory_iterator(batch_out))
-    if (entry.is_directory() && entry.path().filename().string().front() != '.')
-      outputs.push_back(entry.path());
-  std::sort(outputs.begin(), outputs.end());
-  std::vector<std::string> pairs;
-  for (const fs::path& out : outputs) {
-    const nlohmann::json done = read_done(out);
-    if (done.is_object() && done.contains("bundle") && done["bundle"].is_string()) {
-      pairs.push_back(out.string());
-      pairs.push_back(done["bundle"].get<std::string>());
-    } else {
-      std::cerr << "copvk: warning: " << out.string() << ": not evaluated ("
-                << (fs::exists(out / "FAILED") ? "its run failed, see FAILED"
-                                               : "no DONE naming its bundle: unfinished")
-                << ")\n";
-    }
-  }
-  if (pairs.empty()) fail_input(batch_out.string() + ": no finished output to evaluate");
-  return pairs;
 }
 
 }  // namespace
@@ -82,7 +54,10 @@ void add_eval_command(CLI::App& app) {
   add_bundle_options(*cmd, *load);
   cmd->callback([pairs, batches, json_out, device, load] {
     for (const std::string& b : *batches)
-      for (std::string& p : batch_pairs(b)) pairs->push_back(std::move(p));
+      for (const auto& [out, bundle] : batch_outputs(b)) {
+        pairs->push_back(out.string());
+        pairs->push_back(bundle.string());
+      }
     if (pairs->empty()) fail_input("eval: expected pairs of OUT HIT_DIR, or --batch OUT");
     if (pairs->size() % 2 != 0)
       fail_input("eval: expected pairs of OUT HIT_DIR; " + pairs->back() + " has no bundle");

@@ -16,6 +16,7 @@ void add_import_hot3d_sample_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_priors_command(CLI::App& app);
 void add_hitbench_command(CLI::App& app);
 }  // namespace copvk::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   copvk::cli::add_eval_command(app);
   copvk::cli::add_run_command(app);
   copvk::cli::add_batch_command(app);
+  copvk::cli::add_report_command(app);
   copvk::cli::add_priors_command(app);
   copvk::cli::add_hitbench_command(app);
   copvk::cli::install_interrupt_handler();

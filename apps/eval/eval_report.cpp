@@ -62,12 +62,19 @@ nlohmann::json run_json(const RunMetrics& run) {
     s["add_success"] = m.add_success ? nlohmann::json(*m.add_success) : nlohmann::json(nullptr);
     segments.push_back(s);
   }
+  nlohmann::json frames = nlohmann::json::array();
+  for (const FrameMetrics& f : run.frames)
+    frames.push_back({{"frame", f.frame},
+                      {"segment", f.segment},
+                      {"add_m", value(f.add_m)},
+                      {"iou", value(f.iou)}});
   return {{"name", run.name},
           {"category", run.category},
           {"diameter_m", run.diameter_m},
           {"diameter_source", run.diameter_from_bundle ? "object.diameter" : "mesh"},
           {"symmetries", run.symmetries},
-          {"segments", segments}};
+          {"segments", segments},
+          {"frames", frames}};
 }
 
 }  // namespace

@@ -82,10 +82,15 @@ RunMetrics evaluate_run(const Context& context, const hit::Bundle& bundle,
       const cop::FramePose* p = pose_at[i];
       if (!p || p->segment != si) continue;
       ++m.frames;
+      FrameMetrics& frame = run.frames.emplace_back();
+      frame.frame = p->frame;
+      frame.segment = si;
+      frame.iou = ious[i];
       if (const auto gt = ground_truth_camera_from_object(bundle, i)) {
         const Eigen::Isometry3d pred = cop::isometry(p->T_camera_from_object);
         const PoseError e = pose_error(*gt, pred, p->scale, object.points, object.symmetries);
         add.push_back(e.add);
+        frame.add_m = e.add;
         rotation.push_back(e.rotation_deg);
         translation.push_back(100 * e.translation);
         add_plain.push_back(pose_error(*gt, pred, p->scale, object.points, no_symmetry).add);

@@ -37,12 +37,21 @@ struct SegmentMetrics {
   std::optional<double> sca_iou_80, sca_iou_60;  // sca x [iou > 0.8], x [iou > 0.6]
 };
 
+// One frame of a segment (a poses.json record): its ADD where it has a ground-truth pose, its
+// IoU where its object mask is not empty.
+struct FrameMetrics {
+  std::int64_t frame = 0;
+  std::size_t segment = 0;
+  std::optional<double> add_m, iou;
+};
+
 struct RunMetrics {
   std::string name, category;
   double diameter_m = 0;
   bool diameter_from_bundle = false;
   std::size_t symmetries = 1;  // transforms ADD minimises over, the identity included
   std::vector<SegmentMetrics> segments;
+  std::vector<FrameMetrics> frames;  // in frame order, segment by segment
 };
 
 // `poses`: read_poses_json's records for `bundle`. Renders on `context` for the IoU.

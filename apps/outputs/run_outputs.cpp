@@ -59,7 +59,8 @@ std::vector<results::SegmentReport> segment_reports(const hit::Bundle& b, const 
         add = eval::mean_add_m(b, *truth_object, s.input.frames, camera_from_object, st.scale);
       }
       rep.initialisations.push_back({source, st.mask, st.stable_grasp, st.push, st.pull,
-                                     st.smoothness, st.hand_prior, st.total, st.iou, add});
+                                     st.smoothness, st.hand_prior, st.total, st.iou, add,
+                                     st.energy_trace});
     }
     rep.chosen = s.chosen;
     for (const Eigen::Isometry3d& d : s.starts[s.chosen].hand_corrections)

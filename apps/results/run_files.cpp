@@ -57,6 +57,7 @@ void write_segments_json(const fs::path& file, const std::vector<SegmentReport>&
                      {"total", i.total}}},
                    {"iou", i.iou}};
       if (i.ground_truth_add_m) init["ground_truth_add_m"] = *i.ground_truth_add_m;
+      init["energy_trace"] = i.energy_trace;
       inits.push_back(init);
     }
     json segment = {{"type", s.type},

@@ -23,6 +23,7 @@ struct InitialisationReport {
   // (symmetry-aware, metres, over the optimised frames), so a run shows whether the choice or
   // the optimisation missed the truth. Never used by the solver.
   std::optional<double> ground_truth_add_m;
+  std::vector<float> energy_trace;  // the total energy at each step (SolvedStart::energy_trace)
 };
 
 struct SegmentReport {

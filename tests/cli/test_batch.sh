@@ -90,7 +90,7 @@ python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert r['exit_code
 [ -f "$dir/fails/b2/DONE" ] && fail "a failed bundle has DONE"
 # eval over the batch: the finished outputs with their bundles, the failed one named.
 "$copvk" eval --batch "$dir/fails" --json "$dir/eval.json" >"$dir/ev" 2>&1 || fail "eval --batch: $(cat "$dir/ev")"
-grep -q "fails/b2: not evaluated (its run failed" "$dir/ev" || fail "eval --batch did not name the failed b2"
+grep -q "fails/b2: left out (its run failed" "$dir/ev" || fail "eval --batch did not name the failed b2"
 python3 -c "import json,sys; r=json.load(open(sys.argv[1])); assert len(r['runs'])==2, r.keys()" "$dir/eval.json" ||
   fail "eval --batch did not evaluate b1 and b3"
 mv "$dir/broken/b2/hit.json.away" "$dir/broken/b2/hit.json"

@@ -18,6 +18,7 @@ struct Running {
   bool diverged = false, dropped = false;
   int steps = 0;
   std::size_t zeroed = 0;
+  std::vector<float> trace{};
 };
 
 // The poses and scales of the given starts as SegmentEnergies takes them, and for
@@ -139,6 +140,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
       }
       best = std::min(best, total);
       ++r.steps;
+      r.trace.push_back(float(total));
       r.last_valid = r.params.values();
       r.zeroed += r.adam.step(r.params.values(), g);
       if (!r.params.valid()) {
@@ -180,6 +182,7 @@ std::vector<SolvedStart> solve_segment(SegmentEnergies& energies,
     s.dropped = runs[k].dropped;
     s.steps = runs[k].steps;
     s.zeroed_gradients = runs[k].zeroed;
+    s.energy_trace = std::move(runs[k].trace);
     out.push_back(std::move(s));
   }
   return out;

@@ -70,6 +70,9 @@ struct SolvedStart {
   // Stopped by pruning (SolverSettings::keep): the poses are those of the step it stopped at.
   bool dropped = false;
   int steps = 0;  // steps taken: fewer than the iterations when it diverged or was dropped
+  // The total energy at each step taken, before that step's update (the coarse steps' at
+  // their render size, so the curve may jump where the fine steps begin).
+  std::vector<float> energy_trace;
   std::size_t zeroed_gradients = 0;  // non-finite gradient entries taken as 0
 };
 
