@@ -426,5 +426,8 @@ TEST_CASE("progress: a line per visit off a terminal, a bar on one, JSON lines o
                       Contains("[####################]") && Contains(" left") &&
                       Contains("5 segments done\n"));
   CHECK(count(bar, '\r') < 50);  // throttled, not 400 redraws
+  // One bar per visit: each finished visit's bar ends its line.
+  CHECK(count(bar, '\n') == 3);
+  CHECK_THAT(bar, Contains("visit 1/5 segment 3 stable") && Contains("step 200/200, 11 starts"));
   CHECK(capture(results::ProgressMode::None, 3).empty());
 }

@@ -82,7 +82,9 @@ void Progress::update(const ProgressEvent& e) {
         "\rvisit %zu/%zu segment %zu %-8s [%s] step %zu/%zu, %zu starts, E %.4g, %s left   ",
         e.visit, e.visits, e.segment, e.segment_type.c_str(), bar.c_str(), e.step, e.steps,
         e.starts, e.energy, duration_text(left_s(e)).c_str());
-    bar_open_ = true;
+    // A visit's finished bar stays on its own line; the next visit draws below it.
+    bar_open_ = !last;
+    if (last) std::fputc('\n', stream_);
   }
   std::fflush(stream_);
 }

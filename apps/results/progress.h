@@ -1,7 +1,8 @@
 #pragma once
-// Progress of a run (`--progress auto|bar|lines|jsonl|none`): on a terminal a bar redrawn in
-// place with the steps, the energy and the time left; off one (a log, a pipe, a batch job) one
-// plain line per segment visit; JSON lines, one per step, only when asked; or nothing.
+// Progress of a run (`--progress auto|bar|lines|jsonl|none`): on a terminal one bar per
+// segment visit, redrawn in place with the steps, the energy and the time left; off one (a log, a
+// pipe, a batch job) one plain line per segment visit; JSON lines, one per step, only when asked;
+// or nothing.
 #include <chrono>
 #include <cstdio>
 #include <string>
