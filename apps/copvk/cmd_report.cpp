@@ -82,7 +82,8 @@ void add_report_command(CLI::App& app) {
     page.thumbnails = a->thumbnails;
     io::write_text_file_atomic(a->html,
                                report::report_html(runs, eval::summarise_runs(metrics), page));
-    std::cout << "wrote " << a->html << " (" << runs.size() << " runs)\n";
+    std::cout << "wrote " << a->html << " (" << runs.size() << (runs.size() == 1 ? " run" : " runs")
+              << ")\n";
   });
 }
 
