@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "copvk/engine/error.h"
-#include "run_bundle.h"
+#include "results/run_files.h"
 
 namespace copvk::cli {
 
@@ -20,7 +20,7 @@ std::vector<std::pair<fs::path, fs::path>> batch_outputs(const fs::path& dir) {
   std::sort(outputs.begin(), outputs.end());
   std::vector<std::pair<fs::path, fs::path>> pairs;
   for (const fs::path& out : outputs) {
-    const nlohmann::json done = read_done(out);
+    const nlohmann::json done = results::read_done(out);
     if (done.is_object() && done.contains("bundle") && done["bundle"].is_string()) {
       pairs.emplace_back(out, done["bundle"].get<std::string>());
     } else {

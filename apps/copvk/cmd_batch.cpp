@@ -35,7 +35,7 @@ std::optional<std::string> environment(const std::string& name) {
 // bundle's files hash as they do now.
 bool already_done(const fs::path& out, const fs::path& folder, const nlohmann::json& identity,
                   const hit::LoadOptions& load) {
-  const nlohmann::json done = read_done(out);
+  const nlohmann::json done = results::read_done(out);
   if (!done.is_object() || done.value("identity", nlohmann::json()) != identity) return false;
   const hit::Bundle bundle = hit::load_bundle(folder, load);
   return done.value("bundle_sha256", "") == hit::bundle_sha256(bundle, stop_if_interrupted);

@@ -1,7 +1,6 @@
 #include "run_bundle.h"
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -131,13 +130,6 @@ void run_bundle(const Context& context, const fs::path& bundle_dir, const fs::pa
                  {"bundle_sha256", bundle_sha256}});
   progress.finish("copvk run: " + bundle.name + ": " + std::to_string(bundle.segments.size()) +
                   " segments in " + std::to_string(int(seconds_since(start))) + " s");
-}
-
-nlohmann::json read_done(const fs::path& out) {
-  std::ifstream in(out / "DONE");
-  if (!in) return nullptr;
-  nlohmann::json done = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return done.is_discarded() ? nlohmann::json(nullptr) : done;
 }
 
 }  // namespace copvk::cli

@@ -36,8 +36,4 @@ void run_bundle(const Context& context, const std::filesystem::path& bundle_dir,
                 const std::filesystem::path& out, const RunOptions& options,
                 results::Progress& progress);
 
-// The DONE file's contents for a complete output (null where it is missing or not JSON: an
-// output from before DONE recorded the run).
-nlohmann::json read_done(const std::filesystem::path& out);
-
 }  // namespace copvk::cli

@@ -1,6 +1,7 @@
 #include "report/run_record.h"
 
 #include <algorithm>
+#include <charconv>
 #include <fstream>
 
 #include "copvk/engine/error.h"
@@ -72,8 +73,7 @@ RunRecord read_run_record(const fs::path& out) {
   record.out = out;
   record.name = out.lexically_normal().filename().string();
   if (record.name.empty()) record.name = out.lexically_normal().parent_path().filename().string();
-  std::ifstream done_in(out / "DONE");
-  const json done = json::parse(done_in, nullptr, /*allow_exceptions=*/false);
+  const json done = results::read_done(out);
   if (done.is_object() && done.contains("bundle") && done["bundle"].is_string())
     record.bundle = fs::path(done["bundle"].get<std::string>());
   const fs::path segments_file = out / "segments.json";
@@ -86,13 +86,14 @@ RunRecord read_run_record(const fs::path& out) {
   if (fs::exists(out / "run.json")) record.run = read_json(out / "run.json");
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(out / "overlays", ec)) {
+    // Overlays are named by frame number (docs/format.md); anything else there is not one.
     const std::string stem = entry.path().stem().string();
-    if (entry.path().extension() != ".png" || stem.empty() ||
-        !std::all_of(stem.begin(), stem.end(), [](char c) {
-          return c == '-' || std::isdigit(static_cast<unsigned char>(c));
-        }))
+    std::int64_t frame = 0;
+    const auto [end, error] = std::from_chars(stem.data(), stem.data() + stem.size(), frame);
+    if (entry.path().extension() != ".png" || error != std::errc() ||
+        end != stem.data() + stem.size())
       continue;
-    record.overlays.emplace_back(std::stoll(stem), entry.path());
+    record.overlays.emplace_back(frame, entry.path());
   }
   std::sort(record.overlays.begin(), record.overlays.end());
   return record;

@@ -1,5 +1,7 @@
 #include "results/run_files.h"
 
+#include <fstream>
+
 #include "copvk/engine/error.h"
 #include "io/atomic_file.h"
 
@@ -90,6 +92,13 @@ void write_run_json(const fs::path& file, const RunInfo& run) {
 
 void write_done(const fs::path& out, const nlohmann::json& record) {
   io::write_text_file_atomic(out / "DONE", record.is_null() ? "complete\n" : record.dump(1) + "\n");
+}
+
+json read_done(const fs::path& out) {
+  std::ifstream in(out / "DONE");
+  if (!in) return nullptr;
+  json done = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return done.is_discarded() ? json(nullptr) : done;
 }
 
 bool write_failed(const fs::path& out, const nlohmann::json& record) {

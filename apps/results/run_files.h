@@ -68,6 +68,8 @@ void write_segments_json(const std::filesystem::path& file,
                          const std::vector<SegmentReport>& segments);
 void write_run_json(const std::filesystem::path& file, const RunInfo& run);
 void write_done(const std::filesystem::path& out, const nlohmann::json& record = {});
+// OUT/DONE's record (null where DONE is missing or not JSON: an output of an earlier build).
+nlohmann::json read_done(const std::filesystem::path& out);
 // Marks OUT as an output whose run failed: OUT/FAILED holds `record` and OUT/DONE is removed,
 // so that eval refuses it and a later run replaces it. OUT is made, with the output marker,
 // where it is missing or empty. Returns false, writing nothing, where OUT is not a run's output.

@@ -28,7 +28,7 @@ same_as_serial() {
       fail "$out/$n differs from the serial run"
   done
 }
-# done_count LOG: how many bundles a task finished and skipped, as "finished skipped".
+# counts LOG: how many bundles a task finished and skipped, as "finished skipped".
 counts() { sed -n 's/^copvk batch: \([0-9]*\) finished, \([0-9]*\) already done.*/\1 \2/p' "$1"; }
 
 # Two tasks of --shard i/2 side by side, then the kubelet's and Slurm's variables.
@@ -102,7 +102,7 @@ mv "$dir/broken/b2/hit.json.away" "$dir/broken/b2/hit.json"
 flock "$dir/two/.b1.claim.lock" sleep 30 &
 holder=$!
 sleep 0.3
-"$copvk" batch "$dir"/set/b1 -o "$dir/two" --iters 7 "${opts[@]:2}" >"$dir/busy" 2>&1
+"$copvk" batch "$dir"/set/b1 -o "$dir/two" "${opts[@]}" >"$dir/busy" 2>&1
 code=$?
 kill "$holder" 2>/dev/null
 [ "$code" -eq 6 ] && grep -q "b1: busy" "$dir/busy" || fail "a claimed bundle: exit $code: $(cat "$dir/busy")"
