@@ -13,7 +13,9 @@ add_library(copvk_optim STATIC
   src/hands/copvk_hand_geometry.cpp
   src/hands/mano_hand.cpp
   src/hands/palm_frame.cpp
+  src/hands/skinned_contact_regions.cpp
   src/hands/umetrack_hand.cpp
+  src/hands/webxr_hand.cpp
   src/metrics/contact_metrics.cpp
   src/metrics/pose_metrics.cpp
   src/pose/pose_gradients.cpp

@@ -35,6 +35,7 @@ set(copvk_test_files
   test_roi_crop.cpp
   test_results.cpp
   test_umetrack.cpp
+  test_webxr_hand.cpp
   test_mano.cpp
   test_geometry.cpp
   test_pose_gradients.cpp

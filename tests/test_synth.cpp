@@ -12,6 +12,7 @@
 #include "io/npy.h"
 #include "io/triangle_mesh.h"
 #include "io/umetrack_io.h"
+#include "io/webxr_hand_io.h"
 #include "shared_data.h"
 #include "support/files.h"
 #include "support/ground_truth.h"
@@ -393,7 +394,7 @@ TEST_CASE("synth: UmeTrack's hand grasps too, and leaves fingers off the object 
       INFO("seed " << seed << ", fingers off " << off);
       copvk::test::TempDir tmp;
       auto o = cup_grasp(tmp / "hit", seed);
-      o.umetrack_hand = umetrack;
+      o.hand_model = umetrack;
       o.fingers_off = off;
       generate(o);
       const copvk::hit::Bundle b = copvk::hit::load_bundle(tmp / "hit");
@@ -406,6 +407,26 @@ TEST_CASE("synth: UmeTrack's hand grasps too, and leaves fingers off the object 
         else
           CHECK(gaps[r] < 0.003);
       }
+    }
+  }
+}
+
+TEST_CASE("synth: the WebXR hand grasps as well", "[data][synth][not-sanitized]") {
+  if (!shared_data_available()) return;
+  const copvk::WebXrHandModel webxr =
+      copvk::io::load_webxr_hand(kSharedData / "hands/webxr-generic-hand/right.glb");
+  for (std::uint64_t seed : {2031, 2034}) {
+    INFO("seed " << seed);
+    copvk::test::TempDir tmp;
+    auto o = cup_grasp(tmp / "hit", seed);
+    o.hand_model = webxr;
+    generate(o);
+    const copvk::hit::Bundle b = copvk::hit::load_bundle(tmp / "hit");
+    CHECK(b.hands.at(*b.segments[0].hand).vertex_count == webxr.vertex_count());
+    const auto gaps = first_frame_fingertip_gaps(b);
+    for (std::size_t r = 0; r < gaps.size(); ++r) {
+      INFO("fingertip region " << r << ": " << gaps[r] * 1e3 << " mm off");
+      CHECK(gaps[r] < 0.003);
     }
   }
 }

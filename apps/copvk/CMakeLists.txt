@@ -20,6 +20,7 @@ add_executable(copvk
   cmd_validate.cpp
   cmd_timelines.cpp
   cmd_synth.cpp
+  hand_model_option.cpp
   cmd_umetrack_overlay.cpp
   cmd_grasps.cpp
   cmd_import_hot3d_sample.cpp

@@ -11,13 +11,13 @@
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
 #include "eval/run_metrics.h"
+#include "hand_model_option.h"
 #include "hit/grasp_priors_file.h"
 #include "hit/timeline.h"
 #include "hitbench/bench_report.h"
 #include "hitbench/bench_set.h"
 #include "interrupt.h"
 #include "io/atomic_file.h"
-#include "io/umetrack_io.h"
 #include "outputs/run_outputs.h"
 #include "results/poses_file.h"
 #include "results/run_files.h"
@@ -94,8 +94,7 @@ void add_hitbench_command(CLI::App& app) {
   cmd->add_option("--world-up", a->world_up,
                   "z, or random: every world turned at random, world.up saying where up went")
       ->check(CLI::IsMember({"z", "random"}));
-  cmd->add_option("--hand-model", a->hand_model,
-                  "A UmeTrack hand model to generate the timelines with instead of copvk's hand");
+  cmd->add_option("--hand-model", a->hand_model, kHandModelHelp);
   cmd->add_option("--fingers-off", a->set.fingers_off,
                   "Chance that each of the middle, ring and pinky fingers stays off the object "
                   "in a grasp (default 0)")
@@ -114,7 +113,7 @@ void add_hitbench_command(CLI::App& app) {
     set.timelines = data_path("--timelines", a->timelines, kSharedTimelines);
     set.random_object_frame = a->object_frame == "random";
     set.random_world_up = a->world_up == "random";
-    if (!a->hand_model.empty()) set.umetrack_hand = io::load_umetrack_model(a->hand_model);
+    set.hand_model = load_hand_model(a->hand_model);
     std::optional<cop::GraspPriors> priors;
     const std::string priors_file =
         a->priors == "default"

@@ -3,8 +3,8 @@
 #include "commands.h"
 #include "copvk/engine/context.h"
 #include "copvk/engine/error.h"
+#include "hand_model_option.h"
 #include "interrupt.h"
-#include "io/umetrack_io.h"
 #include "synth/generator.h"
 #include "synth/objects.h"
 
@@ -43,9 +43,7 @@ void add_synth_command(CLI::App& app) {
   cmd->add_option("--scale", a->options.image_scale,
                   "Render at this fraction of the camera's resolution (quick experiments)");
   cmd->add_option("--hand", a->hand, "left or right: the hand of grasps the timeline leaves open");
-  cmd->add_option("--hand-model", a->hand_model,
-                  "A UmeTrack hand model (generic_hand_model.json, or a HOT3D "
-                  "umetrack_hand_user_profile.json) to generate with instead of copvk's hand");
+  cmd->add_option("--hand-model", a->hand_model, kHandModelHelp);
   cmd->add_option("--fingers-off", a->options.fingers_off,
                   "Chance that each of the middle, ring and pinky fingers stays off the object "
                   "in a grasp (default 0)")
@@ -68,7 +66,7 @@ void add_synth_command(CLI::App& app) {
         fail_input("--hand \"" + a->hand + "\": expected left or right");
       o.hand = a->hand == "left" ? HandSide::Left : HandSide::Right;
     }
-    if (!a->hand_model.empty()) o.umetrack_hand = io::load_umetrack_model(a->hand_model);
+    o.hand_model = load_hand_model(a->hand_model);
     if (a->object_frame != "as-given" && a->object_frame != "random")
       fail_input("--object-frame \"" + a->object_frame + "\": expected as-given or random");
     if (a->mesh_up != "x" && a->mesh_up != "y" && a->mesh_up != "z")

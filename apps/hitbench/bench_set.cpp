@@ -30,7 +30,7 @@ std::vector<BenchHit> generate_bench_set(
     s.timeline_from = o.timelines;
     s.random_object_frame = o.random_object_frame;
     s.random_world_up = o.random_world_up;
-    s.umetrack_hand = o.umetrack_hand;
+    s.hand_model = o.hand_model;
     s.fingers_off = o.fingers_off;
     if (o.objects) {
       s.object_mesh = *o.objects / (hit.category + ".obj");

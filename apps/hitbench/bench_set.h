@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "copvk/engine/context.h"
-#include "copvk/optim/hands/umetrack_hand.h"
+#include "synth/hand_rig.h"
 #include "synth/noise.h"
 
 namespace copvk::hitbench {
@@ -30,8 +30,8 @@ struct BenchSetOptions {
   // Conditions of `copvk synth`: each mesh written in a random frame (the truth with it), the
   // world turned at random (world.up saying where up went).
   bool random_object_frame = false, random_world_up = false;
-  // UmeTrack's hand instead of copvk's; fingers left off the object (SynthOptions).
-  std::optional<UmeTrackModel> umetrack_hand;
+  // The hand model, and the fingers left off the object (SynthOptions).
+  synth::HandModel hand_model;
   double fingers_off = 0;
 };
 

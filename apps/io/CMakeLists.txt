@@ -16,6 +16,8 @@ copvk_app_library(io SOURCES
   input_file.cpp
   load_mesh.cpp
   mesh_gltf.cpp
+  gltf_accessor.cpp
+  webxr_hand_io.cpp
   gltf_file.cpp
   mesh_obj.cpp
   npy.cpp

@@ -236,10 +236,7 @@ SynthSummary generate_bundle(const Context& context, const SynthOptions& o,
   const auto plan = planned_timeline(o, timeline_random, &summary.sampled_from);
   const HandSide main_side =
       o.hand ? *o.hand : (side_random.uniform() < 0.5 ? HandSide::Left : HandSide::Right);
-  const std::array<HandRig, 2> rigs =
-      o.umetrack_hand ? std::array<HandRig, 2>{HandRig(HandSide::Left, *o.umetrack_hand),
-                                               HandRig(HandSide::Right, *o.umetrack_hand)}
-                      : std::array<HandRig, 2>{HandRig(HandSide::Left), HandRig(HandSide::Right)};
+  const std::array<HandRig, 2> rigs = hand_rigs(o.hand_model);
   const Story story = make_story(instance, plan, rigs, main_side, o.fingers_off, story_random);
   const std::size_t F = story.frames.size();
 

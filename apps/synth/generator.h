@@ -10,7 +10,7 @@
 
 #include "copvk/engine/context.h"
 #include "copvk/optim/hands/copvk_hand.h"
-#include "copvk/optim/hands/umetrack_hand.h"
+#include "synth/hand_rig.h"
 #include "synth/noise.h"
 
 namespace copvk::synth {
@@ -32,8 +32,8 @@ struct SynthOptions {
   std::string camera = "epic";
   double image_scale = 1;        // render at this fraction of the camera's resolution, (0, 1]
   std::optional<HandSide> hand;  // the hand of grasps a timeline does not assign
-  // UmeTrack's hand (HOT3D's) instead of copvk's own, where given.
-  std::optional<UmeTrackModel> umetrack_hand;
+  // The hand model: copvk's own, UmeTrack's (HOT3D's) or the WebXR generic hand.
+  HandModel hand_model;
   // The chance that each of the middle, ring and pinky fingers stays off the object in a grasp,
   // held short of touching it.
   double fingers_off = 0;

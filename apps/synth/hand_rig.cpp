@@ -25,6 +25,14 @@ constexpr std::array<std::array<double, 4>, kFingers> kUmeTrackGrasp = {{{0.6, 0
                                                                          {0.0, 1.3, 1.6, 1.0},
                                                                          {0.0, 1.3, 1.6, 1.0}}};
 
+// The WebXR hand closed past a power grasp, in the same layout (its first two angles: flexion
+// and abduction at the knuckle, thumb: at its base).
+constexpr std::array<std::array<double, 4>, kFingers> kWebXrGrasp = {{{0.6, 0.0, 0.8, 0.8},
+                                                                      {1.3, 0.0, 1.6, 1.0},
+                                                                      {1.3, 0.0, 1.6, 1.0},
+                                                                      {1.3, 0.0, 1.6, 1.0},
+                                                                      {1.3, 0.0, 1.6, 1.0}}};
+
 Eigen::Isometry3d palm_of(const HandMesh& mesh) {
   std::vector<float> positions, normals;
   std::vector<std::uint32_t> offsets = {0};
@@ -87,20 +95,9 @@ HandRig::HandRig(HandSide side, const UmeTrackModel& m) : side_(side), name_("um
   open_.assign(lower_.size(), 0.0);
   open_ = clamp(open_);
   closed_ = clamp(closed_);
-  // Into the rig's frame: the open hand's palm frame onto copvk's open hand's, found with the
-  // hand posed in its own wrist frame first.
-  std::array<double, 16> identity{};
-  identity[0] = identity[5] = identity[10] = identity[15] = 1;
-  vertices_ = [model, right, identity](std::span<const double> angles) {
-    return pose_umetrack(*model, angles, identity, right);
-  };
-  const HandRig copvk_rig(side);
-  const Eigen::Isometry3d rig_from_model =
-      palm_of(copvk_rig.pose(copvk_rig.closure_pose({}))) * palm_of(pose(open_)).inverse();
-  const std::array<double, 16> T = cop::matrix4(rig_from_model);
-  vertices_ = [model, right, T](std::span<const double> angles) {
+  place_in_rig_frame([model, right](std::span<const double> angles, const auto& T) {
     return pose_umetrack(*model, angles, T, right);
-  };
+  });
   // Bones 2 + 3f .. 4 + 3f move finger f (umetrack_bone_transforms).
   for (std::size_t v = 0; v < vertex_count_; ++v) {
     const double* w = &m.dense_bone_weights[v * UmeTrackModel::kFrames];
@@ -108,6 +105,41 @@ HandRig::HandRig(HandSide side, const UmeTrackModel& m) : side_(side), name_("um
       if (w[2 + 3 * f] + w[3 + 3 * f] + w[4 + 3 * f] > 0.5)
         finger_vertices_[std::size_t(f)].push_back(std::uint32_t(v));
   }
+}
+
+HandRig::HandRig(HandSide side, const WebXrHandModel& m) : side_(side), name_("webxr") {
+  const auto model = std::make_shared<const WebXrHandModel>(m);
+  const bool right = side == HandSide::Right;
+  faces_ = webxr_hand_triangles(m, right);
+  regions_ = webxr_contact_regions(m);
+  vertex_count_ = m.vertex_count();
+  for (int k = 0; k < WebXrHandModel::kAngles; ++k) {
+    lower_.push_back(webxr_joint_limits()[std::size_t(k)][0]);
+    upper_.push_back(webxr_joint_limits()[std::size_t(k)][1]);
+    closed_.push_back(kWebXrGrasp[std::size_t(k / 4)][std::size_t(k % 4)]);
+    finger_of_value_.push_back(k / 4);
+  }
+  open_ = clamp(std::vector<double>(lower_.size(), 0.0));
+  closed_ = clamp(closed_);
+  place_in_rig_frame([model, right](std::span<const double> angles, const auto& T) {
+    return pose_webxr_hand(*model, angles, T, right);
+  });
+  finger_vertices_ = webxr_digit_vertices(m);
+}
+
+// Into the rig's frame: the open hand's palm frame onto copvk's open hand's, found with the
+// hand posed in its own frame first.
+void HandRig::place_in_rig_frame(PoseInFrame pose_in) {
+  std::array<double, 16> identity{};
+  identity[0] = identity[5] = identity[10] = identity[15] = 1;
+  vertices_ = [pose_in, identity](std::span<const double> angles) {
+    return pose_in(angles, identity);
+  };
+  const HandRig copvk_rig(side_);
+  const Eigen::Isometry3d rig_from_model =
+      palm_of(copvk_rig.pose(copvk_rig.closure_pose({}))) * palm_of(pose(open_)).inverse();
+  const std::array<double, 16> T = cop::matrix4(rig_from_model);
+  vertices_ = [pose_in, T](std::span<const double> angles) { return pose_in(angles, T); };
 }
 
 HandMesh HandRig::pose(std::span<const double> articulation) const {
@@ -140,6 +172,17 @@ std::vector<double> HandRig::closure_pose(const Closure& closure) const {
     if (const int f = finger_of_value_[i]; f >= 0)
       theta[i] = open_[i] + closure[std::size_t(f)] * (closed_[i] - open_[i]);
   return clamp(theta);
+}
+
+std::array<HandRig, 2> hand_rigs(const HandModel& model) {
+  return std::visit(
+      [](const auto& m) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, std::monostate>)
+          return std::array<HandRig, 2>{HandRig(HandSide::Left), HandRig(HandSide::Right)};
+        else
+          return std::array<HandRig, 2>{HandRig(HandSide::Left, m), HandRig(HandSide::Right, m)};
+      },
+      model);
 }
 
 Eigen::Vector3d HandRig::region_centroid(const HandMesh& mesh, std::size_t r) {

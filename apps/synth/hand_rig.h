@@ -9,10 +9,12 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "copvk/optim/hands/copvk_hand.h"
 #include "copvk/optim/hands/umetrack_hand.h"
+#include "copvk/optim/hands/webxr_hand.h"
 
 namespace copvk::synth {
 
@@ -26,6 +28,8 @@ class HandRig {
   explicit HandRig(HandSide side);
   // UmeTrack's hand (HOT3D's), its contact regions derived as umetrack_contact_regions does.
   HandRig(HandSide side, const UmeTrackModel& model);
+  // The WebXR generic hand, its contact regions derived by the same rule.
+  HandRig(HandSide side, const WebXrHandModel& model);
 
   HandSide side() const { return side_; }
   const std::string& model_name() const { return name_; }
@@ -46,6 +50,11 @@ class HandRig {
   static Eigen::Vector3d region_centroid(const HandMesh& mesh, std::size_t r);
 
  private:
+  using PoseInFrame =
+      std::function<std::vector<double>(std::span<const double>, const std::array<double, 16>&)>;
+  // Poses another model in the rig's frame: `pose_in` poses it in a given frame of its own.
+  void place_in_rig_frame(PoseInFrame pose_in);
+
   HandSide side_;
   std::string name_;
   std::function<std::vector<double>(std::span<const double>)> vertices_;
@@ -57,5 +66,11 @@ class HandRig {
   std::vector<int> finger_of_value_;
   std::array<std::vector<std::uint32_t>, kFingers> finger_vertices_;
 };
+
+// The hand model a timeline is generated with: copvk's own (monostate), UmeTrack's, or WebXR's.
+using HandModel = std::variant<std::monostate, UmeTrackModel, WebXrHandModel>;
+
+// The left and right rigs of a model.
+std::array<HandRig, 2> hand_rigs(const HandModel& model);
 
 }  // namespace copvk::synth

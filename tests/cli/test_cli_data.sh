@@ -32,6 +32,16 @@ done
   fail "synth --timeline-from failed: $(cat "$dir/out")"
 grep -q "timeline shaped like" "$dir/out" || fail "synth did not name the sampled timeline: $(cat "$dir/out")"
 "$copvk" validate "$dir/sampled" >"$dir/out" 2>&1 || fail "sampled bundle does not validate: $(cat "$dir/out")"
+# The WebXR hand from its glTF file: a bundle that validates and says which hand made it; a
+# glTF that is no hand (a YCB object) is refused as bad input.
+"$copvk" synth -o "$dir/webxr" --frames 30 --scale 0.5 --timeline static:10,stable:20 --seed 3 \
+  --hand-model "$data/hands/webxr-generic-hand/right.glb" >"$dir/out" 2>&1 ||
+  fail "synth --hand-model right.glb failed: $(cat "$dir/out")"
+"$copvk" validate "$dir/webxr" >"$dir/out" 2>&1 || fail "the WebXR bundle does not validate: $(cat "$dir/out")"
+grep -q '"hand_model": "webxr"' "$dir/webxr/synth.json" || fail "synth.json does not name the WebXR hand"
+ycb=$data/ycb/005_tomato_soup_can_textured.gltf
+"$copvk" synth -o "$dir/nohand" --frames 30 --scale 0.5 --hand-model "$ycb" >"$dir/out" 2>&1
+[ $? -eq 2 ] && grep -q "no skinned mesh" "$dir/out" || fail "a glTF with no hand not refused: $(cat "$dir/out")"
 # The HOT3D sample as a bundle: masks rendered from the real poses, the right hand holding the
 # mouse in every frame (measured: 112-183 in-contact vertices, 2,467-3,549 object pixels).
 bundle=$dir/hot3d

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "copvk/optim/geometry/mesh_normals.h"
+#include "skinned_contact_regions.h"
 
 #include "copvk/engine/error.h"
 
@@ -94,19 +95,8 @@ std::vector<std::uint32_t> umetrack_triangles(const UmeTrackModel& model, bool r
 namespace {
 
 constexpr int kWristBone = 1;
-constexpr double kPadFacing = 0.3, kPalmFacing = 0.5, kDistalPalm = 0.6;
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
-// Each vertex's bone of largest weight.
-std::vector<int> dominant_bones(const UmeTrackModel& m) {
-  std::vector<int> out(m.vertex_count());
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    const double* w = &m.dense_bone_weights[v * UmeTrackModel::kFrames];
-    out[v] = int(std::max_element(w, w + UmeTrackModel::kFrames) - w);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -115,52 +105,23 @@ std::vector<std::vector<std::uint32_t>> umetrack_contact_regions(const UmeTrackM
   if (m.dense_bone_weights.size() != V * UmeTrackModel::kFrames ||
       m.joint_rotation_axes.size() < std::size_t(UmeTrackModel::kAngles))
     fail_input("UmeTrack: the model lacks bone weights or joints");
-  const std::vector<float> vf(m.mesh_vertices.begin(), m.mesh_vertices.end());
-  const std::vector<float> normals = angle_weighted_normals(vf, m.mesh_triangles);
-  const auto normal = [&](std::size_t v) {
-    return Eigen::Vector3d(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
-  };
-  const auto vertex = [&](std::size_t v) {
-    return Eigen::Vector3d(m.mesh_vertices[3 * v], m.mesh_vertices[3 * v + 1],
-                           m.mesh_vertices[3 * v + 2]);
-  };
-  const std::vector<int> bone = dominant_bones(m);
-  std::vector<std::vector<std::uint32_t>> regions(8);
-  Eigen::Vector3d palmar = Eigen::Vector3d::Zero();
+  SkinnedHandRest hand;
+  hand.vertices = m.mesh_vertices;
+  hand.triangles = m.mesh_triangles;
+  hand.bone = dominant_bones(m.dense_bone_weights, UmeTrackModel::kFrames);
+  hand.palm_bone = kWristBone;
   for (int f = 0; f < 5; ++f) {
-    // The last joint of finger f flexes its tip along axis x (tip - joint).
-    const int j = 4 * f + 3, tip_bone = 2 + 3 * f + 2;
-    const Eigen::Vector3d joint = vec(m.joint_rest_positions[j]);
-    Eigen::Vector3d tip = joint;
-    for (std::size_t v = 0; v < V; ++v)
-      if (bone[v] == tip_bone && (vertex(v) - joint).norm() > (tip - joint).norm()) tip = vertex(v);
-    const Eigen::Vector3d pad = vec(m.joint_rotation_axes[j]).cross(tip - joint).normalized();
-    if (f > 0) palmar += pad;  // the four fingers flex toward the palm's side
-    for (std::size_t v = 0; v < V; ++v)
-      if (bone[v] == tip_bone && normal(v).dot(pad) > kPadFacing)
-        regions[f].push_back(static_cast<std::uint32_t>(v));
+    // Finger f's last joint is angle 4f + 3; it turns bone 2 + 3f + 2 (umetrack_bone_transforms).
+    const int j = 4 * f + 3;
+    hand.fingers[std::size_t(f)] = {.last_bone = 2 + 3 * f + 2,
+                                    .last_joint = vec(m.joint_rest_positions[std::size_t(j)]),
+                                    .flex_axis = vec(m.joint_rotation_axes[std::size_t(j)])};
   }
-  palmar.normalize();
-  // Along the palm: from the wrist toward the middle finger's first joint; across: toward the
-  // index finger's.
-  const Eigen::Vector3d along = vec(m.joint_rest_positions[8]).normalized();
-  const Eigen::Vector3d across =
-      (vec(m.joint_rest_positions[4]) - vec(m.joint_rest_positions[12])).normalized();
-  const double middle_ring =
-      0.5 * (vec(m.joint_rest_positions[8]) + vec(m.joint_rest_positions[12])).dot(across);
-  double lo = 1e300, hi = -1e300;
-  for (std::size_t v = 0; v < V; ++v)
-    if (bone[v] == kWristBone) {
-      lo = std::min(lo, vertex(v).dot(along));
-      hi = std::max(hi, vertex(v).dot(along));
-    }
-  for (std::size_t v = 0; v < V; ++v) {
-    if (bone[v] != kWristBone || normal(v).dot(palmar) <= kPalmFacing) continue;
-    const double t = (vertex(v).dot(along) - lo) / (hi - lo);
-    const int r = t < kDistalPalm ? 7 : (vertex(v).dot(across) > middle_ring ? 5 : 6);
-    regions[r].push_back(static_cast<std::uint32_t>(v));
-  }
-  return regions;
+  hand.wrist = Eigen::Vector3d::Zero();
+  hand.index_knuckle = vec(m.joint_rest_positions[4]);
+  hand.middle_knuckle = vec(m.joint_rest_positions[8]);
+  hand.ring_knuckle = vec(m.joint_rest_positions[12]);
+  return skinned_contact_regions(hand);
 }
 
 HandMesh umetrack_hand_mesh(const UmeTrackModel& model, std::span<const double> joint_angles,
