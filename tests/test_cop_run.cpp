@@ -341,6 +341,45 @@ TEST_CASE("COP finds a resting object whatever the mesh's frame and the world's 
   }
 }
 
+TEST_CASE("COP reconstructs a whole timeline alike whatever the mesh's frame and the world's up",
+          "[cop]") {
+  // One generated rest, pick-up and grasp, written as given and again with the mesh in a random
+  // frame and the world turned (the truth with them); no priors, so the stable grasp starts from
+  // rotations spread over SO(3). Every segment is found both ways, to about the same ADD.
+  std::vector<double> add[2];
+  double threshold = 0;
+  for (const bool turned : {false, true}) {
+    INFO("mesh frame and world up random: " << turned);
+    test::TempDir tmp;
+    const hit::Bundle b =
+        generated(tmp, "static:8,unstable:8,stable:16", 5, [&](synth::SynthOptions& o) {
+          o.frames = 32;
+          o.random_object_frame = o.random_world_up = turned;
+        });
+    REQUIRE(b.segments.size() == 3);
+    const cop::Timeline t = hit::timeline(b);
+    cop::CopSettings settings;
+    settings.frames = 8;
+    settings.render_size = 128;
+    settings.iterations = 100;
+    REQUIRE(settings.priors == nullptr);
+    const cop::CopResult r = cop::run_cop(test::context(), t, settings);
+    const auto poses = cop::complete_poses(t, cop::pose_samples(r));
+    const eval::RunMetrics m = eval::evaluate_run(test::context(), b, poses);
+    threshold = 0.1 * m.diameter_m;
+    for (const auto& segment : m.segments) {
+      INFO("segment ADD " << *segment.add_m << " m of a " << m.diameter_m << " m object");
+      CHECK((*segment.add_success)[2]);
+      add[turned].push_back(*segment.add_m);
+    }
+  }
+  // Measured: 0.16, 0.29, 0.89 cm as given; 0.19, 0.22, 0.74 cm turned (a 12.9 cm mug).
+  for (std::size_t s = 0; s < add[0].size(); ++s) {
+    INFO("segment " << s << ": " << add[0][s] << " and " << add[1][s] << " m");
+    CHECK(std::abs(add[0][s] - add[1][s]) < 0.5 * threshold);
+  }
+}
+
 TEST_CASE(
     "COP coarse to fine: three quarters of the steps at half the render size still find "
     "a resting object",
