@@ -74,7 +74,8 @@ p(f"- **Machine** {info['cpu']}, {info['cores']} cores, {info['memory_gib']} GiB
   f"{device}.")
 p("- **The paper's settings** (docs/method.md): 30 frames per segment, 200 Adam steps,")
 p("  R = 256; every other setting is copvk's default.")
-p("- No GPU figure exists yet: no run of this script on a GPU has been recorded.")
+p("- No GPU figure exists yet: `scripts/gpu_bench.sh`, a few minutes on a machine with a GPU and")
+p("  its Vulkan driver, has not been run on one.")
 p()
 
 p("## Soft silhouettes: `copvk bench render`")

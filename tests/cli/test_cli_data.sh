@@ -42,6 +42,12 @@ grep -q '"hand_model": "webxr"' "$dir/webxr/synth.json" || fail "synth.json does
 ycb=$data/ycb/005_tomato_soup_can_textured.gltf
 "$copvk" synth -o "$dir/nohand" --frames 30 --scale 0.5 --hand-model "$ycb" >"$dir/out" 2>&1
 [ $? -eq 2 ] && grep -q "no skinned mesh" "$dir/out" || fail "a glTF with no hand not refused: $(cat "$dir/out")"
+# scripts/gpu_bench.sh gives no GPU figure from a CPU device: exit 3, nothing measured.
+if "$copvk" devices | grep -A1 '^\*' | grep -q 'type cpu'; then
+  COPVK=$copvk bash "$(dirname "$0")/../../scripts/gpu_bench.sh" --out "$dir/gpu" >"$dir/out" 2>&1
+  [ $? -eq 3 ] && grep -q "the best Vulkan device is a CPU" "$dir/out" && [ ! -e "$dir/gpu/render.json" ] ||
+    fail "gpu_bench.sh on a CPU device: $(cat "$dir/out")"
+fi
 # The HOT3D sample as a bundle: masks rendered from the real poses, the right hand holding the
 # mouse in every frame (measured: 112-183 in-contact vertices, 2,467-3,549 object pixels).
 bundle=$dir/hot3d
