@@ -23,28 +23,8 @@ data=../shared/data
 [[ -d $data ]] || { echo "benchmarks.sh: $data is absent" >&2; exit 2; }
 rm -rf "$out"
 mkdir -p "$out"
-paper=(--frames 30 --iters 200 --render-size 256)
-
-{
-  echo "commit $(git rev-parse --short HEAD)$(git diff --quiet HEAD || echo ' (with uncommitted changes)')"
-  echo "cpu $(lscpu | sed -n 's/^Model name: *//p' | head -1)"
-  echo "cores $(nproc)"
-  echo "memory_gib $(free -g | awk '/^Mem:/ {print $2}')"
-  echo "date $(date -u +%Y-%m-%d)"
-} > "$out/machine.txt"
-"$copvk" devices > "$out/devices.txt"
-"$copvk" bench render --mesh "$data/objects/epic/mug.obj" --size 256 --batch 300 --repeat 3 \
-  > "$out/render.json"
-"$copvk" bench geometry --mesh "$data/objects/epic/mug.obj" --frames 15,30,60,120 --repeat 3 \
-  > "$out/geometry.jsonl"
-
-"$copvk" synth -o "$out/grasp" --seed 7 --object "$data/objects/epic/mug.obj" \
-  --category mug --timeline static:40,unstable:20,stable:60 > /dev/null
-"$copvk" run "$out/grasp" -o "$out/grasp_run" --progress none "${paper[@]}"
-"$copvk" eval "$out/grasp_run" "$out/grasp" --json "$out/grasp_eval.json" > /dev/null
-
-"$copvk" hitbench -o "$out/hitbench" --hits "$hits" --length 60 --methods cop "${paper[@]}" \
-  > /dev/null
+source scripts/measure.sh
+measure "$out" "$hits"
 for method in cop dynamic cop-noprop; do
   COPVK=$copvk bash scripts/dev_hits.sh "$out/dev_hits_$method" --method "$method" > /dev/null
 done

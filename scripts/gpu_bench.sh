@@ -28,21 +28,7 @@ if grep -A1 '^\*' "$out/devices.txt" | grep -q 'type cpu' && ((!allow_cpu)); the
   echo "gpu_bench.sh: the best Vulkan device is a CPU; no GPU figure (--allow-cpu to go on)" >&2
   exit 3
 fi
-paper=(--frames 30 --iters 200 --render-size 256)
-{
-  echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  echo "cpu $(lscpu | sed -n 's/^Model name: *//p' | head -1)"
-  echo "cores $(nproc)"
-  echo "date $(date -u +%Y-%m-%d)"
-} > "$out/machine.txt"
-"$copvk" bench render --mesh "$data/objects/epic/mug.obj" --size 256 --batch 300 --repeat 3 \
-  > "$out/render.json"
-"$copvk" bench geometry --mesh "$data/objects/epic/mug.obj" --frames 15,30,60,120 --repeat 3 \
-  > "$out/geometry.jsonl"
-"$copvk" synth -o "$out/grasp" --seed 7 --object "$data/objects/epic/mug.obj" \
-  --category mug --timeline static:40,unstable:20,stable:60 > /dev/null
-"$copvk" run "$out/grasp" -o "$out/grasp_run" --progress none "${paper[@]}"
-"$copvk" eval "$out/grasp_run" "$out/grasp" --json "$out/grasp_eval.json" > /dev/null
-"$copvk" hitbench -o "$out/hitbench" --hits 1 --length 60 --methods cop "${paper[@]}" > /dev/null
+source scripts/measure.sh
+measure "$out" 1
 python3 scripts/gpu_bench_md.py "$out" > "$out/gpu_bench.md"
 cat "$out/gpu_bench.md"
