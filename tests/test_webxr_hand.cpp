@@ -91,9 +91,6 @@ TEST_CASE("WebXR hand: a finger flexes toward the palm and moves nothing else", 
   const std::vector<double> rest =
       pose_webxr_hand(m, std::vector<double>(20, 0.0), kIdentity, true);
   const std::vector<double> bent = pose_webxr_hand(m, angles, kIdentity, true);
-  const auto digits = webxr_digit_vertices(m);
-  std::vector<bool> on_index(m.vertex_count(), false);
-  for (std::uint32_t v : digits[1]) on_index[v] = true;
   double others = 0;
   for (std::size_t v = 0; v < m.vertex_count(); ++v) {
     const bool bound_to_index = std::any_of(m.skin_joints[v].begin(), m.skin_joints[v].end(),

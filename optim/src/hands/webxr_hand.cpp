@@ -71,13 +71,20 @@ std::array<Affine, WebXrHandModel::kJoints> posed_joints(const WebXrHandModel& m
   return posed;
 }
 
-// Each vertex's joint of largest summed weight.
+// Vertex v's weight on each joint.
+std::array<double, WebXrHandModel::kJoints> joint_weights(const WebXrHandModel& model,
+                                                          std::size_t v) {
+  std::array<double, WebXrHandModel::kJoints> w{};
+  for (int k = 0; k < 4; ++k)
+    w[model.skin_joints[v][std::size_t(k)]] += model.skin_weights[v][std::size_t(k)];
+  return w;
+}
+
+// Each vertex's joint of largest weight.
 std::vector<int> dominant_joints(const WebXrHandModel& model) {
   std::vector<int> out(model.vertex_count());
   for (std::size_t v = 0; v < out.size(); ++v) {
-    std::array<double, WebXrHandModel::kJoints> w{};
-    for (int k = 0; k < 4; ++k)
-      w[model.skin_joints[v][std::size_t(k)]] += model.skin_weights[v][std::size_t(k)];
+    const auto w = joint_weights(model, v);
     out[v] = int(std::max_element(w.begin(), w.end()) - w.begin());
   }
   return out;
@@ -179,16 +186,17 @@ std::vector<std::vector<std::uint32_t>> webxr_contact_regions(const WebXrHandMod
 std::array<std::vector<std::uint32_t>, 5> webxr_digit_vertices(const WebXrHandModel& model) {
   check(model);
   std::array<std::vector<std::uint32_t>, 5> out;
-  for (std::size_t v = 0; v < model.vertex_count(); ++v)
+  for (std::size_t v = 0; v < model.vertex_count(); ++v) {
+    const auto w = joint_weights(model, v);
     for (int d = 0; d < 5; ++d) {
+      // The fingers' metacarpals do not move; the thumb's does.
       const std::vector<int> joints = digit_joints(d);
       double on_digit = 0;
-      for (int k = 0; k < 4; ++k)
-        for (std::size_t i = d == 0 ? 0 : 1; i < joints.size(); ++i)
-          if (int(model.skin_joints[v][std::size_t(k)]) == joints[i])
-            on_digit += model.skin_weights[v][std::size_t(k)];
+      for (std::size_t i = d == 0 ? 0 : 1; i < joints.size(); ++i)
+        on_digit += w[std::size_t(joints[i])];
       if (on_digit > 0.5) out[std::size_t(d)].push_back(std::uint32_t(v));
     }
+  }
   return out;
 }
 
